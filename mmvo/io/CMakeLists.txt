@@ -1,0 +1,2 @@
+mmvo_library(mmvo_io SOURCES image.cc trajectory.cc atomic_dir.cc DEPS mmvo_geometry PNG::PNG)
+mmvo_test(io_test SOURCES image_test.cc trajectory_test.cc atomic_dir_test.cc DEPS mmvo_io)

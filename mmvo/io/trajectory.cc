@@ -1,0 +1,109 @@
+#include "mmvo/io/trajectory.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace mmvo {
+namespace {
+
+std::ofstream OpenForWriting(const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+  out << std::setprecision(9);
+  return out;
+}
+
+void Finish(std::ofstream& out, const std::filesystem::path& path) {
+  out.flush();
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+// Prints a double without trailing zeros and without "-0".
+std::string Number(double value, int precision) {
+  if (value == 0.0) value = 0.0;
+  std::ostringstream s;
+  s << std::setprecision(precision) << value;
+  return s.str();
+}
+
+}  // namespace
+
+void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory) {
+  std::ofstream out = OpenForWriting(path);
+  for (const StampedPose& sp : trajectory) {
+    const Vec3 t = sp.pose.translation();
+    Quat q(sp.pose.linear());
+    if (q.w() < 0) q.coeffs() *= -1;  // one canonical sign keeps files comparable
+    out << std::fixed << std::setprecision(6) << sp.time_s << std::defaultfloat;
+    for (double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()}) out << ' ' << Number(v, 9);
+    out << '\n';
+  }
+  Finish(out, path);
+}
+
+Trajectory ReadTum(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
+  Trajectory trajectory;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double v[8];
+    for (double& x : v) {
+      if (!(fields >> x)) {
+        throw std::runtime_error(path.string() + ":" + std::to_string(number) +
+                                 ": expected 8 numbers 't tx ty tz qx qy qz qw'");
+      }
+    }
+    std::string extra;
+    if (fields >> extra) {
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) +
+                               ": more than 8 fields");
+    }
+    Quat q(v[7], v[4], v[5], v[6]);
+    if (std::abs(q.norm() - 1.0) > 1e-3) {
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) +
+                               ": quaternion is not unit (norm " + Number(q.norm(), 6) + ")");
+    }
+    trajectory.push_back({v[0], MakePose(q, Vec3(v[1], v[2], v[3]))});
+  }
+  return trajectory;
+}
+
+void WriteKittiPoses(const std::filesystem::path& path, const std::vector<Pose3>& poses) {
+  std::ofstream out = OpenForWriting(path);
+  for (const Pose3& pose : poses) {
+    const Eigen::Matrix<double, 3, 4> m = pose.matrix().topRows<3>();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) out << (r || c ? " " : "") << Number(m(r, c), 9);
+    }
+    out << '\n';
+  }
+  Finish(out, path);
+}
+
+void WriteTimes(const std::filesystem::path& path, const std::vector<double>& times_s) {
+  std::ofstream out = OpenForWriting(path);
+  for (double t : times_s) out << std::scientific << std::setprecision(6) << t << '\n';
+  Finish(out, path);
+}
+
+void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig) {
+  std::ofstream out = OpenForWriting(path);
+  const PinholeCamera& c = rig.left;
+  for (int i = 0; i < 2; ++i) {
+    const double tx = i == 0 ? 0.0 : -c.fx * rig.baseline_m;
+    out << 'P' << i << ':';
+    for (double v : {c.fx, 0.0, c.cx, tx, 0.0, c.fy, c.cy, 0.0, 0.0, 0.0, 1.0, 0.0}) {
+      out << ' ' << std::scientific << std::setprecision(12) << v;
+    }
+    out << '\n';
+  }
+  Finish(out, path);
+}
+
+}  // namespace mmvo

@@ -1,0 +1,28 @@
+// Trajectory files: TUM (`t tx ty tz qx qy qz qw`, single spaces, seconds, no trailing
+// delimiter, as evo reads them) and KITTI (3x4 row-major per line), plus KITTI calib/times.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "mmvo/geometry/camera.h"
+#include "mmvo/geometry/pose.h"
+
+namespace mmvo {
+
+struct StampedPose {
+  double time_s = 0;
+  Pose3 pose = Pose3::Identity();
+};
+using Trajectory = std::vector<StampedPose>;
+
+void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory);
+// Throws naming the file and line when a line is not 8 numbers or a quaternion is not unit.
+Trajectory ReadTum(const std::filesystem::path& path);
+
+void WriteKittiPoses(const std::filesystem::path& path, const std::vector<Pose3>& poses);
+void WriteTimes(const std::filesystem::path& path, const std::vector<double>& times_s);
+// KITTI calib.txt: P0 (left) and P1 (right) 3x4 with P1[0][3] = -fx * baseline.
+void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig);
+
+}  // namespace mmvo

@@ -1,0 +1,175 @@
+// The scenario: everything the simulator needs to build the world, drive the robot and the
+// movers, and model the stereo camera. Parsed from YAML by LoadScenario (scenario_yaml.h);
+// docs/scenarios.md documents every key. Lengths in metres, angles in degrees in YAML and in
+// radians here (suffix _rad), times in seconds.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mmvo/geometry/pose.h"
+
+namespace sim {
+
+using mmvo::Pose3;
+using mmvo::Vec2;
+using mmvo::Vec3;
+
+// A procedural texture by name (see sim/texture/texture.h for the list) and seed.
+struct TextureSpec {
+  std::string name = "plaster";  // texture generator
+  uint64_t seed = 1;             // generator seed
+  double scale = 1.0;            // feature size multiplier (2 = features twice as large)
+  double contrast = 1.0;         // multiplies the deviation from the mean albedo
+  double albedo = 0.0;           // mean albedo in (0, 1]; 0 = the generator's own default
+};
+
+// A corridor: walls either side of a centre-line polyline (L and S shapes are straight segments
+// joined at corners). The ends are closed by end walls unless they open into an open area.
+struct Corridor {
+  std::string name;
+  std::vector<Vec2> centre_line;  // >= 2 points in world x, y [m]
+  double width_m = 2.0;           // wall to wall [m]
+  double height_m = 2.7;          // floor to ceiling [m]
+  TextureSpec wall{"plaster", 1};
+  TextureSpec floor{"tiles", 2};
+  TextureSpec ceiling{"ceiling_tiles", 3};
+};
+
+// A rectangular open area (hall, lobby) joined with the corridors it overlaps.
+struct OpenArea {
+  std::string name;
+  Vec2 centre = Vec2::Zero();  // [m]
+  Vec2 size = Vec2(6, 6);      // along its own x, y [m]
+  double yaw_rad = 0;          // orientation of its x axis
+  double height_m = 3.0;       // floor to ceiling [m]
+  TextureSpec wall{"plaster", 4};
+  TextureSpec floor{"carpet", 5};
+  TextureSpec ceiling{"ceiling_tiles", 6};
+};
+
+// A prop on a corridor wall. Placed at arc length `at_m` along the corridor's centre line on its
+// left or right wall, repeated every `every_m` (0 = once) up to `until_m` (< 0 = corridor end).
+struct Prop {
+  enum class Type { kDoor, kPoster, kNoticeBoard, kPillar };
+  Type type = Type::kPoster;
+  std::string corridor;   // name of the corridor it hangs in
+  int side = +1;          // +1 = left wall, -1 = right wall (facing along the centre line)
+  double at_m = 0;        // arc length of the prop's centre along the centre line [m]
+  double every_m = 0;     // repeat spacing [m], 0 = a single prop
+  double until_m = -1;    // last arc length for repeats [m], < 0 = the corridor's length
+  double width_m = 0.8;   // along the wall [m]
+  double height_m = 0.6;  // vertical [m]
+  double elevation_m = 1.2;  // height of the prop's centre above the floor [m]
+  double depth_m = 0.02;     // how far it stands out of the wall [m]
+  TextureSpec texture{"poster", 7};
+};
+
+struct Skirting {
+  bool enabled = true;
+  double height_m = 0.08;  // [m]
+  double depth_m = 0.012;  // [m]
+  TextureSpec texture{"flat", 8, 1.0, 1.0, 0.25};
+};
+
+// Ceiling light panels along every corridor and open area; they are the light sources.
+struct Lighting {
+  double spacing_m = 3.0;     // between panels along a corridor [m]
+  double panel_size_m = 0.6;  // square panel edge [m]
+  double intensity = 1.0;     // scale of every panel's emitted power
+  double ambient = 0.25;      // uniform irradiance fraction (inter-reflection stand-in)
+};
+
+struct FloorPlan {
+  std::vector<Corridor> corridors;
+  std::vector<OpenArea> open_areas;
+  std::vector<Prop> props;
+  Skirting skirting;
+  Lighting lighting;
+};
+
+// The stereo camera: intrinsics of the rectified pair and the sensor model.
+struct CameraModel {
+  int width = 672;                  // [px] ZED VGA
+  int height = 376;                 // [px]
+  double fx = 350.0;                // [px] (ZED VGA: about 87 deg horizontal field of view)
+  double fy = 350.0;                // [px]
+  double cx = 336.0;                // [px]
+  double cy = 188.0;                // [px]
+  double baseline_m = 0.12;         // [m] ZED
+  double fps = 30.0;                // frame rate [1/s]
+  int supersampling = 2;            // n x n stratified samples per pixel (1 = one ray per pixel)
+  double exposure_s = 0.01;         // shutter time [s] (for motion blur and the noise level)
+  bool motion_blur = false;         // sample ray times over the exposure
+  double full_well_e = 6000.0;      // electrons at white (sets the shot noise) [e-]
+  double read_noise_e = 8.0;        // read noise standard deviation [e-]
+  double exposure_gain = 1.0;       // radiance to sensor scale (auto-exposure stand-in)
+  double gamma = 2.2;               // output encoding gamma (8-bit = 255 * v^(1/gamma))
+  double vignetting = 0.15;         // relative fall-off at the image corner (0 = none)
+  bool noise = true;                // false = noise-free images (for tests)
+  double mount_height_m = 0.45;     // left optical centre above the floor [m]
+  double mount_forward_m = 0.10;    // ahead of the robot base origin [m]
+  double mount_pitch_rad = 0.0;     // downward pitch [rad]
+};
+
+// Robot base: a differential drive that follows a path, or drives forward and back.
+struct Robot {
+  enum class Mode { kFollowPath, kForwardBack };
+  Mode mode = Mode::kFollowPath;
+  std::vector<Vec2> path;          // waypoints [m]; the first is the start position
+  double start_yaw_rad = 0;        // initial heading (default: towards the 2nd waypoint)
+  bool start_yaw_given = false;
+  double speed_mps = 0.5;          // cruise speed [m/s]
+  double max_accel_mps2 = 0.5;     // [m/s^2]
+  double max_turn_rate_rad_s = 0.6;  // [rad/s]
+  double forward_back_distance_m = 4.5;  // kForwardBack: length of each leg [m]
+  int forward_back_legs = 2;             // kForwardBack: number of legs (2 = there and back)
+  double pause_s = 1.0;            // kForwardBack: standstill between legs [s]
+  double start_delay_s = 0.0;      // standstill before moving [s]
+};
+
+// A scripted motion of a mover. All scripts are smooth pose(t) curves; before start_s the box
+// rests at its start pose, after end_s at its last pose.
+struct MoverScript {
+  enum class Type { kPath, kLead, kSquare, kRotate, kBackForth, kStopGo };
+  Type type = Type::kPath;
+  double start_s = 0;             // [s]
+  double end_s = 1e9;             // [s]
+  double speed_mps = 0.5;         // path speed [m/s]
+  std::vector<Vec2> waypoints;    // kPath, kStopGo, kBackForth (2 points): path [m]
+  // kLead: travel along the robot's own path at a gap ahead of it (a person walking in front).
+  double gap_min_m = 1.5;         // [m]
+  double gap_max_m = 4.0;         // [m]
+  double gap_period_s = 20.0;     // the gap oscillates between min and max with this period [s]
+  Vec2 centre = Vec2::Zero();     // kSquare: track centre, kRotate: position [m]
+  double side_m = 2.0;            // kSquare: edge length [m]
+  double corner_radius_m = 0.3;   // kSquare: rounded corners [m]
+  double yaw_rate_rad_s = 0.5;    // kRotate: spin rate [rad/s]
+  double start_yaw_rad = 0;       // kRotate: initial yaw [rad]
+  double go_s = 3.0;              // kStopGo: moving time per cycle [s]
+  double stop_s = 2.0;            // kStopGo: standing time per cycle [s]
+};
+
+struct Mover {
+  int id = 1;                       // instance id in gt/ (1..65535), unique
+  std::string name;
+  Vec3 size = Vec3(0.6, 0.6, 1.0);  // box edges along its x, y, z [m]; rests on the floor
+  TextureSpec texture{"crate", 11};
+  MoverScript script;
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_path;     // file it was loaded from (for messages)
+  std::string description;
+  double duration_s = 10.0;    // length of the sequence [s]
+  uint64_t seed = 1;           // master seed (noise, textures not seeded explicitly)
+  FloorPlan floor_plan;
+  CameraModel camera;
+  Robot robot;
+  std::vector<Mover> movers;
+};
+
+}  // namespace sim

@@ -1,0 +1,33 @@
+// Procedural textures: named generators, seeded, rendered once into a periodic mip-mapped tile,
+// sampled with a footprint so that what reaches a pixel is band-limited (no aliasing at any
+// distance). Coordinates are metres on the surface.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario.h"
+
+namespace sim {
+
+class Texture {
+ public:
+  virtual ~Texture() = default;
+  // Albedo in [0, 1] at surface coordinates (u, v) [m], averaged over a footprint of about
+  // `footprint_m` (the size of the ray's pixel sample on the surface) [m]. Thread-safe.
+  virtual float Sample(float u_m, float v_m, float footprint_m) const = 0;
+  // Mean albedo of the whole tile.
+  virtual float MeanAlbedo() const = 0;
+};
+
+// The names MakeTexture accepts, for validation and docs.
+const std::vector<std::string>& TextureNames();
+bool IsTextureName(const std::string& name);
+
+// Builds the texture of a spec; the same spec always gives the same texels. Throws
+// std::invalid_argument for an unknown name.
+std::shared_ptr<const Texture> MakeTexture(const TextureSpec& spec);
+
+}  // namespace sim
