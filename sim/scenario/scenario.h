@@ -29,6 +29,7 @@ struct TextureSpec {
 // A corridor: walls either side of a centre-line polyline (L and S shapes are straight segments
 // joined at corners). The ends are closed by end walls unless they open into an open area.
 struct Corridor {
+  std::string where;  // "file:line:column" of its YAML node, for later errors
   std::string name;
   std::vector<Vec2> centre_line;  // >= 2 points in world x, y [m]
   double width_m = 2.0;           // wall to wall [m]
@@ -54,6 +55,7 @@ struct OpenArea {
 // left or right wall, repeated every `every_m` (0 = once) up to `until_m` (< 0 = corridor end).
 struct Prop {
   enum class Type { kDoor, kPoster, kNoticeBoard, kPillar };
+  std::string where;      // "file:line:column" of its YAML node, for later errors
   Type type = Type::kPoster;
   std::string corridor;   // name of the corridor it hangs in
   int side = +1;          // +1 = left wall, -1 = right wall (facing along the centre line)
@@ -116,6 +118,7 @@ struct CameraModel {
 
 // Robot base: a differential drive that follows a path, or drives forward and back.
 struct Robot {
+  std::string where;               // "file:line:column" of its YAML node, for later errors
   enum class Mode { kFollowPath, kForwardBack };
   Mode mode = Mode::kFollowPath;
   std::vector<Vec2> path;          // waypoints [m]; the first is the start position
@@ -153,6 +156,7 @@ struct MoverScript {
 };
 
 struct Mover {
+  std::string where;                // "file:line:column" of its YAML node, for later errors
   int id = 1;                       // instance id in gt/ (1..65535), unique
   std::string name;
   Vec3 size = Vec3(0.6, 0.6, 1.0);  // box edges along its x, y, z [m]; rests on the floor
