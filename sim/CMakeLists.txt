@@ -1,3 +1,7 @@
 add_subdirectory(scenario)
 add_subdirectory(texture)
 add_subdirectory(motion)
+add_subdirectory(world)
+add_subdirectory(render)
+add_subdirectory(dataset)
+add_subdirectory(testing)

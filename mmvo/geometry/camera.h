@@ -29,7 +29,7 @@ struct PinholeCamera {
 };
 
 struct StereoRig {
-  PinholeCamera left;      // the right camera has the same intrinsics
+  PinholeCamera left;        // the right camera has the same intrinsics
   double baseline_m = 0.12;  // distance between the optical centres [m]
 
   // Left optical frame from right optical frame: the right camera is at +baseline along x.

@@ -18,7 +18,8 @@ std::string Slurp(const fs::path& path) {
 }
 
 TEST(Tum, RoundTripAndFormat) {
-  Trajectory trajectory = {{0.0, PlanarPose(1, 2, 0.5, 0.3)}, {0.0333333, PlanarPose(-1, 0, 0, -2)}};
+  Trajectory trajectory = {{0.0, PlanarPose(1, 2, 0.5, 0.3)},
+                           {0.0333333, PlanarPose(-1, 0, 0, -2)}};
   const fs::path path = fs::temp_directory_path() / "mmvo_traj.tum";
   WriteTum(path, trajectory);
   const Trajectory back = ReadTum(path);

@@ -1,0 +1,126 @@
+#include "sim/dataset/dataset_writer.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "sim/scenario/scenario_yaml.h"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+const char* ScriptName(MoverScript::Type type) {
+  switch (type) {
+    case MoverScript::Type::kPath:
+      return "path";
+    case MoverScript::Type::kLead:
+      return "lead";
+    case MoverScript::Type::kSquare:
+      return "square";
+    case MoverScript::Type::kRotate:
+      return "rotate";
+    case MoverScript::Type::kBackForth:
+      return "back_and_forth";
+    case MoverScript::Type::kStopGo:
+      return "stop_and_go";
+  }
+  return "unknown";
+}
+
+std::string ObjectsYaml(const Scenario& scenario) {
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const Mover& m : scenario.movers) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << m.id;
+    out << YAML::Key << "name" << YAML::Value << m.name;
+    out << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << m.size.x()
+        << m.size.y() << m.size.z() << YAML::EndSeq;
+    out << YAML::Key << "motion" << YAML::Value << ScriptName(m.script.type);
+    out << YAML::Key << "start_s" << YAML::Value << m.script.start_s;
+    out << YAML::Key << "end_s" << YAML::Value << std::min(m.script.end_s, scenario.duration_s);
+    out << YAML::Key << "trajectory" << YAML::Value << ("objects/" + std::to_string(m.id) + ".tum");
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+// Settings in the layout of ORB-SLAM2's stereo examples (OpenCV FileStorage YAML).
+std::string OrbSlamSettings(const Scenario& scenario, const mmvo::StereoRig& rig) {
+  const mmvo::PinholeCamera& c = rig.left;
+  std::ostringstream s;
+  s << std::setprecision(10) << "%YAML:1.0\n"
+    << "Camera.fx: " << c.fx << "\nCamera.fy: " << c.fy << "\nCamera.cx: " << c.cx
+    << "\nCamera.cy: " << c.cy << "\nCamera.k1: 0.0\nCamera.k2: 0.0\nCamera.p1: 0.0\n"
+    << "Camera.p2: 0.0\nCamera.width: " << c.width << "\nCamera.height: " << c.height
+    << "\nCamera.fps: " << scenario.camera.fps << "\nCamera.bf: " << c.fx * rig.baseline_m
+    << "\nCamera.RGB: 1\nThDepth: 35.0\n"
+    << "ORBextractor.nFeatures: 1200\nORBextractor.scaleFactor: 1.2\nORBextractor.nLevels: 8\n"
+    << "ORBextractor.iniThFAST: 20\nORBextractor.minThFAST: 7\n";
+  return s.str();
+}
+
+std::string MetaJson(const Scenario& scenario, const DatasetTrajectories& t, bool gt_only,
+                     const Pose3& base_from_cam0) {
+  double length = 0;
+  for (size_t i = 1; i < t.world_from_base.size(); ++i) {
+    length +=
+        (t.world_from_base[i].pose.translation() - t.world_from_base[i - 1].pose.translation())
+            .norm();
+  }
+  nlohmann::json meta;
+  meta["format"] = "mmvo-dataset";
+  meta["format_version"] = 1;
+  meta["scenario"] = scenario.name;
+  meta["seed"] = scenario.seed;
+  meta["frames"] = t.times_s.size();
+  meta["fps"] = scenario.camera.fps;
+  meta["images"] = !gt_only;
+  meta["robot_path_length_m"] = length;
+  meta["movers"] = scenario.movers.size();
+  const Eigen::Matrix4d m = base_from_cam0.matrix();
+  meta["base_from_cam0"] = std::vector<double>(m.data(), m.data() + 16);  // column-major
+  return meta.dump(2) + "\n";
+}
+
+}  // namespace
+
+void WriteDatasetFiles(const fs::path& root, const Scenario& scenario, const mmvo::StereoRig& rig,
+                       const Pose3& base_from_cam0, const DatasetTrajectories& t, bool gt_only) {
+  mmvo::WriteKittiCalib(root / "calib.txt", rig);
+  mmvo::WriteTimes(root / "times.txt", t.times_s);
+  // KITTI poses: left camera of frame i in the frame of the left camera at frame 0.
+  std::vector<Pose3> cam0_0_from_cam0_i;
+  const Pose3 cam0_0_from_world = t.world_from_cam0.front().pose.inverse();
+  for (const auto& sp : t.world_from_cam0)
+    cam0_0_from_cam0_i.push_back(cam0_0_from_world * sp.pose);
+  mmvo::WriteKittiPoses(root / "poses.txt", cam0_0_from_cam0_i);
+  // The start pose is what a user of a real robot would know (where it was put down); the
+  // pipeline may read it to express its estimate in the world frame.
+  mmvo::WriteTum(root / "start_pose.tum", {t.world_from_cam0.front()});
+  mmvo::WriteTum(root / "gt" / "cam0.tum", t.world_from_cam0);
+  mmvo::WriteTum(root / "gt" / "base.tum", t.world_from_base);
+  for (size_t k = 0; k < scenario.movers.size(); ++k) {
+    mmvo::WriteTum(root / "gt" / "objects" / (std::to_string(scenario.movers[k].id) + ".tum"),
+                   t.world_from_objects[k]);
+  }
+  WriteText(root / "gt" / "objects.yaml", ObjectsYaml(scenario));
+  WriteText(root / "scenario.yaml", ScenarioToYaml(scenario));
+  WriteText(root / "orbslam2.yaml", OrbSlamSettings(scenario, rig));
+  WriteText(root / "meta.json", MetaJson(scenario, t, gt_only, base_from_cam0));
+}
+
+}  // namespace sim

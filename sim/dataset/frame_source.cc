@@ -1,0 +1,66 @@
+#include "sim/dataset/frame_source.h"
+
+#include "sim/world/validate.h"
+
+namespace sim {
+
+Pose3 BaseFromCam0(const CameraModel& camera) {
+  return mmvo::MakePose(mmvo::BaseFromOpticalRotation(camera.mount_pitch_rad),
+                        Vec3(camera.mount_forward_m, 0.0, camera.mount_height_m));
+}
+
+FrameSource::FrameSource(const Scenario& scenario, bool render)
+    : scenario_(scenario),
+      world_(std::make_unique<World>(BuildWorld(scenario))),
+      robot_(std::make_unique<RobotMotion>(scenario.robot, scenario.duration_s)),
+      base_from_cam0_(BaseFromCam0(scenario.camera)) {
+  CheckScenarioGeometry(scenario_, world_->outline, *robot_);
+  std::vector<int> ids;
+  for (const Mover& mover : scenario_.movers) {
+    movers_.push_back(MakeMoverMotion(mover, *robot_));
+    ids.push_back(mover.id);
+  }
+  if (render) {
+    renderer_ = std::make_unique<StereoRenderer>(*world_, scenario_.camera, ids, scenario_.seed);
+  }
+}
+
+FrameSource::~FrameSource() = default;
+
+double FrameSource::FrameTime(int index) const { return index / scenario_.camera.fps; }
+
+FrameTruth FrameSource::Truth(int index) const {
+  FrameTruth truth;
+  truth.index = index;
+  truth.time_s = FrameTime(index);
+  truth.world_from_base = robot_->PoseAt(truth.time_s);
+  truth.world_from_cam0 = truth.world_from_base * base_from_cam0_;
+  for (const auto& motion : movers_)
+    truth.world_from_objects.push_back(motion->PoseAt(truth.time_s));
+  return truth;
+}
+
+FrameState FrameSource::State(int index) const {
+  FrameState state;
+  state.index = index;
+  const double t = FrameTime(index), half = scenario_.camera.exposure_s / 2;
+  const double times[3] = {t - half, t, t + half};
+  for (int s = 0; s < 3; ++s) {
+    state.world_from_cam0[s] = robot_->PoseAt(times[s]) * base_from_cam0_;
+    for (const auto& motion : movers_)
+      state.world_from_objects[s].push_back(motion->PoseAt(times[s]));
+  }
+  return state;
+}
+
+StereoFrame FrameSource::Render(int index) { return renderer_->Render(State(index)); }
+
+mmvo::StereoRig FrameSource::rig() const {
+  mmvo::StereoRig rig;
+  const CameraModel& c = scenario_.camera;
+  rig.left = mmvo::PinholeCamera{c.width, c.height, c.fx, c.fy, c.cx, c.cy};
+  rig.baseline_m = c.baseline_m;
+  return rig;
+}
+
+}  // namespace sim

@@ -1,0 +1,106 @@
+#include "sim/dataset/render_bench.h"
+
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "sim/dataset/frame_source.h"
+
+namespace sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+struct Timing {
+  double fps = 0;
+  double mrays = 0;
+};
+
+Timing TimeRenderer(const Scenario& scenario, int samples_per_axis, const RenderBenchOptions& o) {
+  Scenario s = scenario;
+  s.camera.supersampling = samples_per_axis;
+  FrameSource source(s, true);
+  source.Render(o.first_frame);  // warm caches and first-touch allocations
+  const uint64_t rays0 = source.rays_cast();
+  const auto start = Clock::now();
+  for (int i = 0; i < o.frames; ++i) source.Render(o.first_frame + i);
+  const double elapsed = Seconds(start, Clock::now());
+  return {o.frames / elapsed, (source.rays_cast() - rays0) / elapsed * 1e-6};
+}
+
+double TimeRaw(const Scenario& scenario, const RenderBenchOptions& o) {
+  FrameSource source(scenario, true);
+  uint64_t rays = 0;
+  source.renderer()->CastRaw(source.State(o.first_frame).world_from_cam0[1],
+                             source.State(o.first_frame));
+  const auto start = Clock::now();
+  for (int i = 0; i < o.frames; ++i) {
+    const FrameState state = source.State(o.first_frame + i);
+    // Two views per stereo frame, as the renderer casts.
+    rays += source.renderer()->CastRaw(state.world_from_cam0[1], state);
+    rays +=
+        source.renderer()->CastRaw(state.world_from_cam0[1] * source.rig().LeftFromRight(), state);
+  }
+  return rays / Seconds(start, Clock::now()) * 1e-6;
+}
+
+}  // namespace
+
+RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions& options) {
+  RenderBenchResult r;
+  r.width = scenario.camera.width;
+  r.height = scenario.camera.height;
+  r.threads = options.threads;
+  r.frames = options.frames;
+  tbb::task_arena arena(options.threads);
+  arena.execute([&] {
+    r.raw_embree_mrays_per_s = TimeRaw(scenario, options);
+    const Timing one = TimeRenderer(scenario, 1, options);
+    const Timing four = TimeRenderer(scenario, 2, options);
+    r.stereo_fps_1spp = one.fps;
+    r.mrays_per_s_1spp = one.mrays;
+    r.stereo_fps_4spp = four.fps;
+    r.mrays_per_s_4spp = four.mrays;
+  });
+  r.ratio = r.mrays_per_s_1spp / r.raw_embree_mrays_per_s;
+  return r;
+}
+
+std::string RenderBenchResult::Table() const {
+  char buffer[1024];
+  std::snprintf(buffer, sizeof(buffer),
+                "render benchmark: %dx%d stereo, %d threads, %d frames per configuration\n"
+                "  %-28s %10s %12s\n"
+                "  %-28s %10.1f %12.2f\n"
+                "  %-28s %10.1f %12.2f\n"
+                "  %-28s %10s %12.2f\n"
+                "  ratio (renderer 1 spp / raw Embree): %.3f (target >= 0.5)\n",
+                width, height, threads, frames, "configuration", "stereo fps", "Mrays/s",
+                "renderer, 1 spp", stereo_fps_1spp, mrays_per_s_1spp, "renderer, 4 spp (2x2)",
+                stereo_fps_4spp, mrays_per_s_4spp, "raw Embree coherent cast", "-",
+                raw_embree_mrays_per_s, ratio);
+  return buffer;
+}
+
+std::string RenderBenchResult::Json() const {
+  nlohmann::json j;
+  j["width"] = width;
+  j["height"] = height;
+  j["threads"] = threads;
+  j["frames"] = frames;
+  j["stereo_fps_1spp"] = stereo_fps_1spp;
+  j["stereo_fps_4spp"] = stereo_fps_4spp;
+  j["mrays_per_s_1spp"] = mrays_per_s_1spp;
+  j["mrays_per_s_4spp"] = mrays_per_s_4spp;
+  j["raw_embree_mrays_per_s"] = raw_embree_mrays_per_s;
+  j["ratio"] = ratio;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace sim

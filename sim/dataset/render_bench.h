@@ -1,0 +1,33 @@
+// `mmvo bench render`: stereo frames/s and primary Mrays/s of the full renderer at 1 and 4
+// samples per pixel, beside a raw Embree coherent-ray cast of the same scene and view, all in
+// one run. The ratio (renderer Mrays/s at 1 spp over raw Embree Mrays/s) is the figure.
+#pragma once
+
+#include <string>
+
+#include "sim/scenario/scenario.h"
+
+namespace sim {
+
+struct RenderBenchOptions {
+  int frames = 30;      // frames rendered per configuration
+  int first_frame = 0;  // frame index to start at
+  int threads = 2;      // worker threads
+};
+
+struct RenderBenchResult {
+  int width = 0, height = 0, threads = 0, frames = 0;
+  double stereo_fps_1spp = 0;
+  double stereo_fps_4spp = 0;
+  double mrays_per_s_1spp = 0;
+  double mrays_per_s_4spp = 0;
+  double raw_embree_mrays_per_s = 0;
+  double ratio = 0;  // mrays_per_s_1spp / raw_embree_mrays_per_s
+
+  std::string Table() const;
+  std::string Json() const;
+};
+
+RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions& options);
+
+}  // namespace sim

@@ -1,0 +1,38 @@
+// `mmvo simulate`: scenario -> dataset folder (DESIGN.md section 5), written atomically.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+
+#include "sim/scenario/scenario.h"
+
+namespace sim {
+
+struct SimulateOptions {
+  int max_frames = -1;           // render at most this many frames (< 0 = the whole scenario)
+  int threads = 0;               // worker threads (0 = all cores); output does not depend on it
+  std::optional<uint64_t> seed;  // overrides the scenario's seed (noise, jitter)
+  bool gt_only = false;          // poses and metadata only, no images
+  // Called after each frame with (frames done, frames in all); may be empty.
+  std::function<void(int, int)> progress;
+};
+
+struct SimulateSummary {
+  int frames = 0;
+  double duration_s = 0;     // time span of the frames written [s]
+  double path_length_m = 0;  // distance the robot base travelled over them [m]
+  uint64_t rays_cast = 0;
+};
+
+// Number of frames of a scenario: one every 1/fps from t = 0 while t < duration_s.
+int FrameCount(const Scenario& scenario);
+
+// Builds the world, checks the scenario's geometry (ScenarioError on failure, nothing written),
+// renders every frame and writes the dataset to `output`; a failure leaves nothing under that
+// name (a previous dataset there is replaced only on success).
+SimulateSummary Simulate(const Scenario& scenario, const std::filesystem::path& output,
+                         const SimulateOptions& options);
+
+}  // namespace sim

@@ -1,0 +1,59 @@
+#include "sim/render/lighting.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+LightGrid::LightGrid(const std::vector<PointLight>& lights, float ambient, float reach_m)
+    : lights_(lights),
+      ambient_(ambient),
+      reach2_(reach_m * reach_m),
+      inv_reach2_(1.0f / (reach_m * reach_m)) {
+  float x1 = 0, y1 = 0;
+  x0_ = y0_ = 0;
+  if (!lights_.empty()) {
+    x0_ = x1 = lights_[0].position.x();
+    y0_ = y1 = lights_[0].position.y();
+  }
+  for (const PointLight& l : lights_) {
+    x0_ = std::min(x0_, l.position.x()), x1 = std::max(x1, l.position.x());
+    y0_ = std::min(y0_, l.position.y()), y1 = std::max(y1, l.position.y());
+  }
+  x0_ -= reach_m, y0_ -= reach_m;
+  nx_ = int((x1 + reach_m - x0_) / cell_m_) + 1;
+  ny_ = int((y1 + reach_m - y0_) / cell_m_) + 1;
+  const float cell_reach = reach_m + cell_m_ * 0.7072f;
+  cell_start_.assign(size_t(nx_) * ny_ + 1, 0);
+  for (int c = 0; c < nx_ * ny_; ++c) {
+    const float cx = x0_ + (c % nx_ + 0.5f) * cell_m_, cy = y0_ + (c / nx_ + 0.5f) * cell_m_;
+    for (uint32_t i = 0; i < lights_.size(); ++i) {
+      const float dx = lights_[i].position.x() - cx, dy = lights_[i].position.y() - cy;
+      if (dx * dx + dy * dy <= cell_reach * cell_reach) cell_lights_.push_back(i);
+    }
+    cell_start_[c + 1] = uint32_t(cell_lights_.size());
+  }
+}
+
+float LightGrid::Irradiance(const Vec3f& p, const Vec3f& n) const {
+  float e = ambient_;
+  const int cx = int((p.x() - x0_) / cell_m_), cy = int((p.y() - y0_) / cell_m_);
+  if (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) return e;
+  const int c = cy * nx_ + cx;
+  for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+    const PointLight& light = lights_[cell_lights_[k]];
+    const Vec3f to_light = light.position - p;
+    const float d2 = to_light.squaredNorm();
+    if (d2 >= reach2_ || to_light.z() <= 0) continue;
+    const float inv_d = 1.0f / std::sqrt(d2);
+    const float cos_receive = n.dot(to_light) * inv_d;
+    if (cos_receive <= 0) continue;
+    const float cos_emit = to_light.z() * inv_d;  // the panel faces straight down
+    // Smooth window so a light fades out at the reach instead of popping.
+    const float w = 1.0f - d2 * inv_reach2_;
+    e += light.intensity * cos_emit * cos_receive / d2 * (w * w);
+  }
+  return e;
+}
+
+}  // namespace sim

@@ -1,0 +1,143 @@
+#include "tools/mmvo/commands.h"
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+
+#include "sim/dataset/render_bench.h"
+#include "sim/dataset/simulate.h"
+#include "sim/scenario/scenario_yaml.h"
+#include "tools/mmvo/progress.h"
+
+namespace mmvo_cli {
+namespace {
+
+struct SimulateFlags {
+  std::string scenario;
+  std::string output;
+  int frames = -1;
+  int threads = 0;
+  std::optional<uint64_t> seed;
+  bool gt_only = false;
+};
+
+struct BenchRenderFlags {
+  std::string scenario = "scenarios/paper/seq3_l_shaped_one_box.yaml";
+  int frames = 30;
+  int first_frame = 0;
+  int threads = 2;
+  std::string json;
+};
+
+}  // namespace
+
+// Flag storage lives as long as the command table (CLI11 binds options to it).
+struct CommandTable::Flags {
+  SimulateFlags simulate;
+  BenchRenderFlags bench_render;
+};
+
+namespace {
+
+void WriteFileOrThrow(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+int RunSimulate(const SimulateFlags& f) {
+  const sim::Scenario scenario = sim::LoadScenario(f.scenario);
+  sim::SimulateOptions options;
+  options.max_frames = f.frames;
+  options.threads = f.threads;
+  options.seed = f.seed;
+  options.gt_only = f.gt_only;
+  Progress progress("simulate " + scenario.name);
+  options.progress = [&](int done, int total) { progress.Update(done, total); };
+  const auto start = std::chrono::steady_clock::now();
+  const sim::SimulateSummary summary = sim::Simulate(scenario, f.output, options);
+  progress.Finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %s: %d frames over %.2f s, robot path %.2f m, %.1f s wall (%.1f frames/s)\n",
+              f.output.c_str(), summary.frames, summary.duration_s, summary.path_length_m, wall,
+              summary.frames / wall);
+  return 0;
+}
+
+int RunBenchRender(const BenchRenderFlags& f) {
+  sim::RenderBenchOptions options;
+  options.frames = f.frames;
+  options.first_frame = f.first_frame;
+  options.threads = f.threads;
+  const sim::RenderBenchResult result = sim::BenchRender(sim::LoadScenario(f.scenario), options);
+  std::printf("%s", result.Table().c_str());
+  if (!f.json.empty()) WriteFileOrThrow(f.json, result.Json());
+  return 0;
+}
+
+}  // namespace
+
+CommandTable::CommandTable() : flags_(std::make_unique<Flags>()) {}
+CommandTable::~CommandTable() = default;
+
+void CommandTable::AddSimulate(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Render a scenario into a dataset folder (KITTI-style images, calib.txt, times.txt,\n"
+      "poses.txt, and exact ground truth under gt/). Written atomically: on failure nothing\n"
+      "appears under the output name.");
+  SimulateFlags& f = flags_->simulate;
+  cmd->add_option("scenario", f.scenario, "scenario YAML file (see docs/scenarios.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", f.output, "dataset folder to write (replaced on success)")
+      ->required();
+  cmd->add_option("--frames", f.frames, "write only the first N frames (default: all)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", f.threads,
+                  "worker threads (default 0 = all cores); output bytes do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", f.seed, "override the scenario's seed (sensor noise, pixel jitter)");
+  cmd->add_flag("--gt-only", f.gt_only,
+                "write poses and metadata only, no images (fast, for planning paths)");
+  runners_.emplace_back(cmd, [&f] { return RunSimulate(f); });
+}
+
+void CommandTable::AddBench(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks (speed figures of the project)");
+  bench->require_subcommand(1);
+  CLI::App* render = bench->add_subcommand(
+      "render",
+      "Stereo frames/s and Mrays/s of the renderer at 1 and 4 samples per pixel, beside a raw\n"
+      "Embree coherent-ray cast of the same scene and view in the same run.");
+  BenchRenderFlags& f = flags_->bench_render;
+  render->add_option("scenario", f.scenario, "scenario YAML file")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  render->add_option("--frames", f.frames, "frames per configuration")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  render->add_option("--first-frame", f.first_frame, "index of the first frame rendered")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  render->add_option("--threads", f.threads, "worker threads")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  render->add_option("--json", f.json,
+                     "also write stereo_fps_1spp, stereo_fps_4spp, mrays_per_s_1spp,\n"
+                     "raw_embree_mrays_per_s and ratio to this JSON file");
+  runners_.emplace_back(render, [&f] { return RunBenchRender(f); });
+}
+
+int CommandTable::RunSelected() const {
+  for (const auto& [cmd, run] : runners_) {
+    if (cmd->parsed()) return run();
+  }
+  return 2;
+}
+
+}  // namespace mmvo_cli

@@ -1,0 +1,35 @@
+// mmvo: the one command-line program. Subcommands are thin: parse flags, call a library,
+// print. Exit status: 0 success, 1 runtime failure, 2 bad input (flags, scenario, data).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "sim/scenario/scenario_yaml.h"
+#include "tools/mmvo/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "mmvo: stereo multi-motion visual odometry and its ray-traced proving ground.\n"
+      "Run 'mmvo SUBCOMMAND --help' for the flags of each subcommand."};
+  app.require_subcommand(1);
+  mmvo_cli::CommandTable commands;
+  commands.AddSimulate(app);
+  commands.AddBench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    return commands.RunSelected();
+  } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

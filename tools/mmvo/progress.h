@@ -1,0 +1,25 @@
+// Progress for long work: a bar with rate and ETA on a terminal, plain lines otherwise (logs).
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace mmvo_cli {
+
+class Progress {
+ public:
+  Progress(std::string what, std::FILE* out = stderr);
+  // Reports `done` of `total` units (frames); cheap to call every unit.
+  void Update(int done, int total);
+  void Finish();
+
+ private:
+  std::string what_;
+  std::FILE* out_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_, last_print_;
+  int last_percent_ = -1;
+};
+
+}  // namespace mmvo_cli
