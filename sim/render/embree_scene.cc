@@ -35,7 +35,8 @@ void SetTransform(RTCGeometry geometry, unsigned step, const Pose3& pose) {
 EmbreeScene::EmbreeScene(const World& world, int time_steps) : time_steps_(time_steps) {
   if (time_steps != 1 && time_steps != 3) throw std::invalid_argument("time_steps must be 1 or 3");
   // One device per scene object: no global state, several renderers can live in one process.
-  device_ = rtcNewDevice("threads=1,set_affinity=0");
+  // No "threads=N": with TBB tasking Embree would cap the parallelism of the whole process.
+  device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(device_, ErrorCallback, nullptr);
   static_ = MakeMeshScene(world.static_mesh);

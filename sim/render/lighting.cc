@@ -44,14 +44,12 @@ float LightGrid::Irradiance(const Vec3f& p, const Vec3f& n) const {
     const PointLight& light = lights_[cell_lights_[k]];
     const Vec3f to_light = light.position - p;
     const float d2 = to_light.squaredNorm();
-    if (d2 >= reach2_ || to_light.z() <= 0) continue;
-    const float inv_d = 1.0f / std::sqrt(d2);
-    const float cos_receive = n.dot(to_light) * inv_d;
-    if (cos_receive <= 0) continue;
-    const float cos_emit = to_light.z() * inv_d;  // the panel faces straight down
-    // Smooth window so a light fades out at the reach instead of popping.
+    const float facing = n.dot(to_light);
+    if (d2 >= reach2_ || to_light.z() <= 0 || facing <= 0) continue;
+    // cos_emit * cos_receive / d^2 = (to.z / d) (n . to / d) / d^2; no square root needed. The
+    // smooth window fades a light out at the reach instead of popping.
     const float w = 1.0f - d2 * inv_reach2_;
-    e += light.intensity * cos_emit * cos_receive / d2 * (w * w);
+    e += light.intensity * to_light.z() * facing * (w * w) / (d2 * d2);
   }
   return e;
 }

@@ -11,7 +11,7 @@ namespace sim {
 
 class LightGrid {
  public:
-  LightGrid(const std::vector<PointLight>& lights, float ambient, float reach_m = 7.0f);
+  LightGrid(const std::vector<PointLight>& lights, float ambient, float reach_m = 5.0f);
   // Irradiance (ambient + panels) at a point with a unit normal facing the viewer.
   float Irradiance(const Vec3f& point, const Vec3f& normal) const;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "sim/scenario/scenario.h"
 
@@ -19,7 +20,14 @@ class Sensor {
  private:
   CameraModel camera_;
   float inv_corner2_;
-  float inv_gamma_;
+  float full_well_;
+  float read_noise_;
+  // Gamma encoding and quantisation of a signal in [0, 1], tabulated (std::pow per pixel cost
+  // as much as the ray cast); 65536 steps keep dark values within 2 DN of the exact curve.
+  std::vector<uint8_t> encode_;
+  // Standard-normal quantiles at (i + 0.5) / N: a hash picks one, which costs a load instead of
+  // Box-Muller's log, sqrt and sincos.
+  std::vector<float> normal_quantiles_;
 };
 
 }  // namespace sim

@@ -41,7 +41,8 @@ StereoRenderer::StereoRenderer(const World& world, const CameraModel& camera,
       mover_ids_(std::move(mover_ids)),
       seed_(seed),
       scene_(world, camera.motion_blur ? 3 : 1),
-      lights_(world.lights, world.ambient) {
+      lights_(world.lights, world.ambient),
+      sensor_(std::make_unique<Sensor>(camera, seed)) {
   rig_.left =
       mmvo::PinholeCamera{camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy};
   rig_.baseline_m = camera.baseline_m;
@@ -154,7 +155,7 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
                          int(mover_ids_.size()),
                          scene_.time_steps(),
                          float(1.0 / (camera_.fx * n))};
-  const Sensor sensor(camera_, seed_);
+  const Sensor& sensor = *sensor_;
   const RTCScene scene = scene_.top();
   const uint64_t view_key = HashKey(seed_, uint64_t(view.frame), uint64_t(view.camera));
   // With one sample per pixel the image ray goes through the pixel centre and doubles as the

@@ -13,6 +13,7 @@
 #include "mmvo/io/image.h"
 #include "sim/render/embree_scene.h"
 #include "sim/render/lighting.h"
+#include "sim/render/sensor.h"
 #include "sim/world/world.h"
 
 namespace sim {
@@ -58,6 +59,7 @@ class StereoRenderer {
   uint64_t seed_;
   EmbreeScene scene_;
   LightGrid lights_;
+  std::unique_ptr<Sensor> sensor_;  // built once: its tables cost milliseconds
   std::vector<Eigen::Matrix<float, 3, 4>> object_from_world_;  // [step * movers + k]
   std::vector<Eigen::Matrix3f> world_from_object_rot_;         // [step * movers + k]
   std::atomic<uint64_t> rays_cast_{0};

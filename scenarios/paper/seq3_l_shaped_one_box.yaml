@@ -1,0 +1,53 @@
+# Paper Table I, sequence III: L-shaped corridor, robot path 25 m, one significant moving box:
+# a 1.0 m wide, 1.7 m tall box (a person or a robot walking in front) travels the robot's own
+# path 1.5-4 m ahead of it and covers a large part of the view for most of the sequence.
+name: seq3_l_shaped_one_box
+description: "Table I sequence III: L-shaped corridor, one box leading the robot, 25 m"
+duration_s: 58
+seed: 103
+floor_plan:
+  corridors:
+    - name: west
+      centre_line: [[-2, 0], [11, 0]]
+      width_m: 2.4
+      height_m: 2.7
+      wall: {name: concrete, seed: 51, contrast: 2.5, scale: 2.0}
+      floor: {name: tiles, seed: 12, contrast: 2.0}
+      ceiling: {name: ceiling_tiles, seed: 13}
+    - name: corner
+      centre_line: [[11, 0], [15, 0], [15, 2]]
+      width_m: 2.4
+      height_m: 2.7
+      wall: {name: plaster, seed: 52}
+      floor: {name: tiles, seed: 12, contrast: 2.0}
+      ceiling: {name: ceiling_tiles, seed: 13}
+    - name: north
+      centre_line: [[15, 2], [15, 16]]
+      width_m: 2.4
+      height_m: 2.7
+      wall: {name: brick, seed: 53, contrast: 2.0}
+      floor: {name: tiles, seed: 12, contrast: 2.0}
+      ceiling: {name: ceiling_tiles, seed: 13}
+  props:
+    - {type: door, corridor: west, side: left, at_m: 3, every_m: 6}
+    - {type: poster, corridor: west, side: right, at_m: 2.5, every_m: 3.5, texture: {name: poster, seed: 61}}
+    - {type: notice_board, corridor: north, side: left, at_m: 3, texture: {name: noticeboard, seed: 62}}
+    - {type: pillar, corridor: north, side: right, at_m: 2}
+    - {type: poster, corridor: north, side: right, at_m: 6, every_m: 3.5, texture: {name: poster, seed: 63}}
+    - {type: door, corridor: north, side: left, at_m: 8, every_m: 5}
+  lighting: {spacing_m: 3.0}
+camera:
+  mount_height_m: 0.45
+robot:
+  mode: follow_path
+  path: [[0, 0], [15, 0], [15, 10.1]]
+  speed_mps: 0.5
+  max_accel_mps2: 0.4
+  max_turn_rate_deg_s: 30
+  start_delay_s: 1.0
+movers:
+  - id: 1
+    name: walker
+    size: [1.0, 0.7, 1.7]
+    texture: {name: crate, seed: 71}
+    script: {type: lead, gap_min_m: 1.5, gap_max_m: 4.0, gap_period_s: 18}

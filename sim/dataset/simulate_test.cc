@@ -1,0 +1,106 @@
+// Dataset writing: byte-identical output for any thread count, nothing left behind on failure,
+// the files of DESIGN.md section 5 present and consistent.
+#include "sim/dataset/simulate.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mmvo/io/trajectory.h"
+#include "sim/scenario/scenario_yaml.h"
+#include "sim/testing/test_scenarios.h"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every file under a folder, relative path -> bytes.
+std::map<std::string, std::string> Tree(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.is_regular_file()) files[fs::relative(entry.path(), root).string()] = Slurp(entry);
+  }
+  return files;
+}
+
+Scenario MovingScene() {
+  Scenario s = testing::StraightCorridor(12.0, 2.4, 2.7, 1.0);
+  s.robot.start_delay_s = 0;
+  s.robot.path = {Vec2(1, 0), Vec2(9, 0)};
+  testing::AddStaticBox(s, 4, Vec2(5, 0.4), Vec3(0.6, 0.5, 1.0), 0.3);
+  s.movers[0].script.yaw_rate_rad_s = 0.8;
+  s.camera.noise = true;
+  s.camera.vignetting = 0.15;
+  return s;
+}
+
+TEST(Simulate, SameBytesWithOneAndTwoThreads) {
+  const fs::path a = fs::temp_directory_path() / "mmvo_det_1";
+  const fs::path b = fs::temp_directory_path() / "mmvo_det_2";
+  SimulateOptions options;
+  options.max_frames = 4;
+  options.threads = 1;
+  Simulate(MovingScene(), a, options);
+  options.threads = 2;
+  Simulate(MovingScene(), b, options);
+  const auto tree_a = Tree(a), tree_b = Tree(b);
+  ASSERT_EQ(tree_a.size(), tree_b.size());
+  EXPECT_GE(tree_a.size(), 4u * 4u + 10u);
+  for (const auto& [name, bytes] : tree_a) {
+    ASSERT_TRUE(tree_b.count(name)) << name << " missing with 2 threads";
+    EXPECT_TRUE(bytes == tree_b.at(name)) << name << " differs between 1 and 2 threads";
+  }
+}
+
+TEST(Simulate, WritesTheDatasetLayout) {
+  const fs::path out = fs::temp_directory_path() / "mmvo_layout";
+  SimulateOptions options;
+  options.max_frames = 3;
+  const SimulateSummary summary = Simulate(MovingScene(), out, options);
+  EXPECT_EQ(summary.frames, 3);
+  for (const char* file : {"calib.txt", "times.txt", "poses.txt", "start_pose.tum", "scenario.yaml",
+                           "orbslam2.yaml", "meta.json", "image_0/000002.png", "image_1/000002.png",
+                           "gt/cam0.tum", "gt/base.tum", "gt/objects.yaml", "gt/objects/4.tum",
+                           "gt/instance_0/000002.png", "gt/depth_0/000002.png"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  const mmvo::Trajectory cam = mmvo::ReadTum(out / "gt" / "cam0.tum");
+  ASSERT_EQ(cam.size(), 3u);
+  EXPECT_NEAR(cam[1].time_s, 1.0 / 30, 1e-6);
+  // The resolved scenario reads back.
+  EXPECT_NO_THROW(LoadScenario(out / "scenario.yaml"));
+}
+
+TEST(Simulate, FailureLeavesNothingUnderTheOutputName) {
+  Scenario s = MovingScene();
+  s.movers[0].script.centre = Vec2(5, 1.1);  // inside the wall
+  const fs::path out = fs::temp_directory_path() / "mmvo_failed";
+  fs::remove_all(out);
+  EXPECT_THROW(Simulate(s, out, SimulateOptions{}), ScenarioError);
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".mmvo_failed.partial"), std::string::npos);
+  }
+}
+
+TEST(Simulate, GtOnlyWritesPosesWithoutImages) {
+  const fs::path out = fs::temp_directory_path() / "mmvo_gt_only";
+  SimulateOptions options;
+  options.gt_only = true;
+  const SimulateSummary summary = Simulate(MovingScene(), out, options);
+  EXPECT_EQ(summary.frames, FrameCount(MovingScene()));
+  EXPECT_TRUE(fs::exists(out / "gt" / "cam0.tum"));
+  EXPECT_FALSE(fs::exists(out / "image_0"));
+}
+
+}  // namespace
+}  // namespace sim

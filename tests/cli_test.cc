@@ -1,0 +1,94 @@
+// The mmvo command line as a user meets it: bad input exits with status 2, a message naming the
+// file, line and key, and writes nothing; --help explains the flags.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result RunMmvo(const std::string& arguments) {
+  const std::string command = std::string(MMVO_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+fs::path WriteScenario(const std::string& name, const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kGood =
+    "name: cli\nduration_s: 0.2\nfloor_plan:\n  corridors:\n    - name: main\n"
+    "      centre_line: [[0, 0], [10, 0]]\nrobot:\n  path: [[2, 0], [8, 0]]\n";
+
+TEST(Cli, SimulateWritesADataset) {
+  const fs::path out = fs::temp_directory_path() / "mmvo_cli_ok";
+  fs::remove_all(out);
+  const Result r = RunMmvo("simulate " + WriteScenario("cli_ok.yaml", kGood).string() + " -o " +
+                           out.string() + " --frames 2");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "image_0" / "000001.png"));
+}
+
+TEST(Cli, UnknownKeyExitsWithStatus2NamingFileLineAndKey) {
+  const std::string text = std::string(kGood) + "  sped_mps: 0.5\n";
+  const fs::path out = fs::temp_directory_path() / "mmvo_cli_bad";
+  fs::remove_all(out);
+  const Result r =
+      RunMmvo("simulate " + WriteScenario("cli_bad.yaml", text).string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cli_bad.yaml:9:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("speed_mps"), std::string::npos) << r.output;  // the suggestion
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, MoverInsideAWallExitsWithStatus2AndWritesNothing) {
+  const std::string text = std::string(kGood) +
+                           "movers:\n  - id: 1\n    name: stuck\n    script: {type: rotate, "
+                           "centre: [5, 0.9]}\n";
+  const fs::path out = fs::temp_directory_path() / "mmvo_cli_wall";
+  fs::remove_all(out);
+  const Result r =
+      RunMmvo("simulate " + WriteScenario("cli_wall.yaml", text).string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cli_wall.yaml:10:5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inside a wall"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, BadFlagsExitWithStatus2) {
+  EXPECT_EQ(RunMmvo("simulate").status, 2);
+  EXPECT_EQ(RunMmvo("simulate no_such_file.yaml -o /tmp/x").status, 2);
+  EXPECT_EQ(RunMmvo("frobnicate").status, 2);
+}
+
+TEST(Cli, HelpExplainsEveryFlag) {
+  const Result r = RunMmvo("simulate --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* flag : {"--output", "--frames", "--threads", "--seed", "--gt-only"}) {
+    EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+  }
+  const Result bench = RunMmvo("bench render --help");
+  for (const char* flag : {"--frames", "--threads", "--json"}) {
+    EXPECT_NE(bench.output.find(flag), std::string::npos) << flag;
+  }
+}
+
+}  // namespace
