@@ -96,11 +96,12 @@ inline float MipTexture::Bilinear(const Level& level, float u_m, float v_m) cons
 float MipTexture::Sample(float u_m, float v_m, float footprint_m) const {
   const float lod = FastLog2(footprint_m * base_per_m_);
   if (!(lod > 0.0f)) return Bilinear(levels_[0], u_m, v_m);  // also catches NaN footprints
-  if (lod >= max_lod_ - 1.0f) return top_;
-  // One bilinear lookup in the first level whose texels are at least the footprint (lod rounded
-  // up): band-limited like trilinear filtering, a little softer, at half the memory traffic,
-  // which was the renderer's largest cost per ray.
-  return Bilinear(levels_[int(lod) + 1], u_m, v_m);
+  if (lod >= max_lod_) return top_;
+  const int l = int(lod);
+  const float t = lod - float(l);
+  const float fine = Bilinear(levels_[l], u_m, v_m);
+  const float coarse = Bilinear(levels_[l + 1], u_m, v_m);
+  return fine + (coarse - fine) * t;
 }
 
 }  // namespace sim::texture_internal
