@@ -141,13 +141,112 @@ float Shade(const ShadeContext& ctx, const RTCRayHit16& rh, int i) {
   return albedo * ctx.lights->Irradiance(point, normal);
 }
 
+// Builds 16-ray packets over a 4x4 pixel block for one sample index of a view.
+class PacketMaker {
+ public:
+  PacketMaker(const CameraModel& camera, const Mat34f* world_from_cam, bool motion_blur,
+              uint64_t view_key)
+      : width_(camera.width),
+        height_(camera.height),
+        n_(camera.supersampling),
+        cx_(float(camera.cx)),
+        cy_(float(camera.cy)),
+        inv_fx_(float(1.0 / camera.fx)),
+        inv_fy_(float(1.0 / camera.fy)),
+        world_from_cam_(world_from_cam),
+        motion_blur_(motion_blur),
+        view_key_(view_key) {}
+
+  // sample < 0: the pixel-centre ray at the frame time (ground truth, or 1 spp).
+  void Make(int bx, int by, int sample, RTCRayHit16& rh, int* valid) const {
+    const int samples = n_ * n_;
+    for (int i = 0; i < 16; ++i) {
+      const int x = bx + (i & 3), y = by + (i >> 2);
+      valid[i] = (x < width_ && y < height_) ? -1 : 0;
+      float jx = 0.5f, jy = 0.5f, time = 0.5f;
+      if (sample >= 0) {
+        const uint64_t pixel = uint64_t(y) * width_ + x;
+        const uint64_t h =
+            HashKey(view_key_, uint64_t(RandomPurpose::kPixelJitter), pixel, uint64_t(sample));
+        jx = ((sample % n_) + UnitFloat(h)) / n_;
+        jy = ((sample / n_) + UnitFloat(Mix64(h))) / n_;
+        if (motion_blur_) {  // stratified over the exposure
+          time = (sample + UnitFloat(HashKey(view_key_, uint64_t(RandomPurpose::kSampleTime), pixel,
+                                             uint64_t(sample)))) /
+                 samples;
+        }
+      }
+      const Mat34f cam = CameraAt(time);
+      // Unnormalised direction with z = 1 in the camera: the hit distance is the z-depth.
+      const Vec3f d_cam((x + jx - cx_) * inv_fx_, (y + jy - cy_) * inv_fy_, 1.0f);
+      const Vec3f d = cam.leftCols<3>() * d_cam;
+      rh.ray.org_x[i] = cam(0, 3), rh.ray.org_y[i] = cam(1, 3), rh.ray.org_z[i] = cam(2, 3);
+      rh.ray.dir_x[i] = d.x(), rh.ray.dir_y[i] = d.y(), rh.ray.dir_z[i] = d.z();
+      rh.ray.tnear[i] = 0.0f, rh.ray.tfar[i] = 1e30f;
+      rh.ray.time[i] = motion_blur_ ? time : 0.0f;
+      rh.ray.mask[i] = 0xFFFFFFFF, rh.ray.flags[i] = 0;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+  }
+
+ private:
+  Mat34f CameraAt(float time) const {
+    if (!motion_blur_) return world_from_cam_[1];
+    int step;
+    float alpha;
+    ShutterSegment(time, step, alpha);
+    return (1 - alpha) * world_from_cam_[step] + alpha * world_from_cam_[step + 1];
+  }
+
+  int width_, height_, n_;
+  float cx_, cy_, inv_fx_, inv_fy_;
+  const Mat34f* world_from_cam_;
+  bool motion_blur_;
+  uint64_t view_key_;
+};
+
+void Intersect(RTCScene scene, const int* valid, RTCRayHit16& rh) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, scene, &context, &rh);
+}
+
+// Tiles of the image in the parallel loop.
+struct Tiling {
+  int width, height, tiles_x, tiles_y;
+  Tiling(int w, int h)
+      : width(w), height(h), tiles_x((w + kTile - 1) / kTile), tiles_y((h + kTile - 1) / kTile) {}
+  int count() const { return tiles_x * tiles_y; }
+  template <typename BlockFn>
+  void ForEachBlock(int tile, BlockFn&& fn) const {
+    const int tx0 = (tile % tiles_x) * kTile, ty0 = (tile / tiles_x) * kTile;
+    for (int by = ty0; by < std::min(ty0 + kTile, height); by += kBlock) {
+      for (int bx = tx0; bx < std::min(tx0 + kTile, width); bx += kBlock) fn(bx, by);
+    }
+  }
+};
+
 }  // namespace
 
+void StereoRenderer::StoreTruth(const RTCRayHit16& rh, const int* valid, int bx, int by,
+                                StereoFrame& truth) const {
+  for (int i = 0; i < 16; ++i) {
+    if (!valid[i]) continue;
+    const int x = bx + (i & 3), y = by + (i >> 2);
+    const bool hit = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    const float depth_mm = hit ? rh.ray.tfar[i] * 1000.0f + 0.5f : 0.0f;
+    truth.depth_mm.at(x, y) = uint16_t(depth_mm < kMaxDepth_mm ? int(depth_mm) : 0);
+    const unsigned inst = rh.hit.instID[0][i];
+    truth.instance.at(x, y) =
+        uint16_t(hit && inst != EmbreeScene::kStaticInstance ? mover_ids_[inst - 1] : 0);
+  }
+}
+
 void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFrame* truth) {
-  const int n = camera_.supersampling;
-  const int samples = n * n;
-  const int width = camera_.width, height = camera_.height;
-  const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
+  const int n = camera_.supersampling, samples = n * n;
+  const Tiling tiling(camera_.width, camera_.height);
   const ShadeContext ctx{&world_,
                          &lights_,
                          object_from_world_.data(),
@@ -155,133 +254,61 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
                          int(mover_ids_.size()),
                          scene_.time_steps(),
                          float(1.0 / (camera_.fx * n))};
-  const Sensor& sensor = *sensor_;
-  const RTCScene scene = scene_.top();
   const uint64_t view_key = HashKey(seed_, uint64_t(view.frame), uint64_t(view.camera));
-  // With one sample per pixel the image ray goes through the pixel centre and doubles as the
-  // ground-truth ray; with more, ground truth gets its own centre ray.
-  const bool separate_truth = truth && samples > 1;
-
-  tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
-    const int tx0 = (tile % tiles_x) * kTile, ty0 = (tile / tiles_x) * kTile;
+  const PacketMaker packets(camera_, view.world_from_cam, view.motion_blur, view_key);
+  const RTCScene scene = scene_.top();
+  // With one sample per pixel and no motion blur the image ray goes through the pixel centre at
+  // the frame time and doubles as the ground-truth ray; otherwise ground truth gets its own.
+  const bool shared_truth = samples == 1 && !view.motion_blur;
+  tbb::parallel_for(0, tiling.count(), [&](int tile) {
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
-    float radiance[16];
     uint64_t rays = 0;
-    for (int by = ty0; by < std::min(ty0 + kTile, height); by += kBlock) {
-      for (int bx = tx0; bx < std::min(tx0 + kTile, width); bx += kBlock) {
-        std::fill(radiance, radiance + 16, 0.0f);
-        for (int s = 0; s <= samples; ++s) {
-          const bool truth_pass = s == samples;
-          if (truth_pass && !separate_truth) break;
-          RTCIntersectContext context;
-          rtcInitIntersectContext(&context);
-          context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-          for (int i = 0; i < 16; ++i) {
-            const int x = bx + (i & 3), y = by + (i >> 2);
-            valid[i] = (x < width && y < height) ? -1 : 0;
-            float jx = 0.5f, jy = 0.5f, time = 0.5f;
-            if (!truth_pass && samples > 1) {
-              const uint64_t h = HashKey(view_key, uint64_t(RandomPurpose::kPixelJitter),
-                                         uint64_t(y) * width + x, uint64_t(s));
-              jx = ((s % n) + UnitFloat(h)) / n;
-              jy = ((s / n) + UnitFloat(Mix64(h))) / n;
-            }
-            if (!truth_pass && view.motion_blur) {
-              const uint64_t h = HashKey(view_key, uint64_t(RandomPurpose::kSampleTime),
-                                         uint64_t(y) * width + x, uint64_t(s));
-              time = (s + UnitFloat(h)) / samples;  // stratified over the exposure
-            }
-            Mat34f cam;
-            if (view.motion_blur) {
-              int step;
-              float alpha;
-              ShutterSegment(time, step, alpha);
-              cam = (1 - alpha) * view.world_from_cam[step] + alpha * view.world_from_cam[step + 1];
-            } else {
-              cam = view.world_from_cam[1];
-            }
-            // Unnormalised direction with z = 1 in the camera: the hit distance is the z-depth.
-            const Vec3f d_cam(float((x + jx - camera_.cx) / camera_.fx),
-                              float((y + jy - camera_.cy) / camera_.fy), 1.0f);
-            const Vec3f d = cam.leftCols<3>() * d_cam;
-            rh.ray.org_x[i] = cam(0, 3), rh.ray.org_y[i] = cam(1, 3), rh.ray.org_z[i] = cam(2, 3);
-            rh.ray.dir_x[i] = d.x(), rh.ray.dir_y[i] = d.y(), rh.ray.dir_z[i] = d.z();
-            rh.ray.tnear[i] = 0.0f;
-            rh.ray.tfar[i] = 1e30f;
-            rh.ray.time[i] = view.motion_blur ? time : 0.0f;
-            rh.ray.mask[i] = 0xFFFFFFFF;
-            rh.ray.flags[i] = 0;
-            rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-          }
-          rtcIntersect16(valid, scene, &context, &rh);
-          for (int i = 0; i < 16; ++i) {
-            if (!valid[i]) continue;
-            ++rays;
-            const int x = bx + (i & 3), y = by + (i >> 2);
-            if (!truth_pass) radiance[i] += Shade(ctx, rh, i);
-            if (truth && (truth_pass || !separate_truth)) {
-              const bool hit = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-              const float depth_mm = hit ? rh.ray.tfar[i] * 1000.0f : 0.0f;
-              truth->depth_mm.at(x, y) =
-                  uint16_t(depth_mm < kMaxDepth_mm ? std::lround(depth_mm) : 0);
-              const unsigned inst = rh.hit.instID[0][i];
-              truth->instance.at(x, y) =
-                  uint16_t(hit && inst != EmbreeScene::kStaticInstance ? mover_ids_[inst - 1] : 0);
-            }
-          }
-        }
+    tiling.ForEachBlock(tile, [&](int bx, int by) {
+      float radiance[16] = {};
+      for (int s = 0; s < samples; ++s) {
+        packets.Make(bx, by, shared_truth ? -1 : s, rh, valid);
+        Intersect(scene, valid, rh);
         for (int i = 0; i < 16; ++i) {
+          if (valid[i]) radiance[i] += Shade(ctx, rh, i), ++rays;
+        }
+        if (truth && shared_truth) StoreTruth(rh, valid, bx, by, *truth);
+      }
+      if (truth && !shared_truth) {
+        packets.Make(bx, by, -1, rh, valid);
+        Intersect(scene, valid, rh);
+        for (int i = 0; i < 16; ++i) rays += valid[i] ? 1 : 0;
+        StoreTruth(rh, valid, bx, by, *truth);
+      }
+      for (int i = 0; i < 16; ++i) {
+        if (valid[i]) {
           const int x = bx + (i & 3), y = by + (i >> 2);
-          if (x < width && y < height) {
-            image.at(x, y) = sensor.Expose(radiance[i] / samples, x, y, view_key);
-          }
+          image.at(x, y) = sensor_->Expose(radiance[i] / samples, x, y, view_key);
         }
       }
-    }
+    });
     rays_cast_ += rays;
   });
 }
 
 uint64_t StereoRenderer::CastRaw(const Pose3& world_from_cam, const FrameState& state) {
   PrepareMovers(state);
-  const int width = camera_.width, height = camera_.height;
-  const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
-  const Mat34f cam = ToMat34f(world_from_cam);
+  const Tiling tiling(camera_.width, camera_.height);
+  const Mat34f cams[3] = {ToMat34f(world_from_cam), ToMat34f(world_from_cam),
+                          ToMat34f(world_from_cam)};
+  const PacketMaker packets(camera_, cams, false, 0);
   const RTCScene scene = scene_.top();
   std::atomic<uint64_t> total{0};
-  tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
-    const int tx0 = (tile % tiles_x) * kTile, ty0 = (tile / tiles_x) * kTile;
+  tbb::parallel_for(0, tiling.count(), [&](int tile) {
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
-    uint64_t rays = 0, hits = 0;
-    for (int by = ty0; by < std::min(ty0 + kTile, height); by += kBlock) {
-      for (int bx = tx0; bx < std::min(tx0 + kTile, width); bx += kBlock) {
-        RTCIntersectContext context;
-        rtcInitIntersectContext(&context);
-        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        for (int i = 0; i < 16; ++i) {
-          const int x = bx + (i & 3), y = by + (i >> 2);
-          valid[i] = (x < width && y < height) ? -1 : 0;
-          const Vec3f d =
-              cam.leftCols<3>() * Vec3f(float((x + 0.5 - camera_.cx) / camera_.fx),
-                                        float((y + 0.5 - camera_.cy) / camera_.fy), 1.0f);
-          rh.ray.org_x[i] = cam(0, 3), rh.ray.org_y[i] = cam(1, 3), rh.ray.org_z[i] = cam(2, 3);
-          rh.ray.dir_x[i] = d.x(), rh.ray.dir_y[i] = d.y(), rh.ray.dir_z[i] = d.z();
-          rh.ray.tnear[i] = 0.0f, rh.ray.tfar[i] = 1e30f, rh.ray.time[i] = 0.0f;
-          rh.ray.mask[i] = 0xFFFFFFFF, rh.ray.flags[i] = 0;
-          rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcIntersect16(valid, scene, &context, &rh);
-        for (int i = 0; i < 16; ++i) {
-          rays += valid[i] ? 1 : 0;
-          hits += (valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID) ? 1 : 0;
-        }
-      }
-    }
-    total += rays + 0 * hits;
+    uint64_t rays = 0;
+    tiling.ForEachBlock(tile, [&](int bx, int by) {
+      packets.Make(bx, by, -1, rh, valid);
+      Intersect(scene, valid, rh);
+      for (int i = 0; i < 16; ++i) rays += valid[i] ? 1 : 0;
+    });
+    total += rays;
   });
   return total;
 }

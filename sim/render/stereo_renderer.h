@@ -51,6 +51,8 @@ class StereoRenderer {
   struct View;
   void RenderView(const View& view, mmvo::Image8& image, StereoFrame* truth);
   void PrepareMovers(const FrameState& state);
+  void StoreTruth(const RTCRayHit16& rh, const int* valid, int bx, int by,
+                  StereoFrame& truth) const;
 
   const World& world_;
   CameraModel camera_;

@@ -103,7 +103,7 @@ struct CameraModel {
   double baseline_m = 0.12;         // [m] ZED
   double fps = 30.0;                // frame rate [1/s]
   int supersampling = 2;            // n x n stratified samples per pixel (1 = one ray per pixel)
-  double exposure_s = 0.01;         // shutter time [s] (for motion blur and the noise level)
+  double exposure_s = 0.01;         // shutter time [s]: the motion-blur window (noise is set by full_well_e and exposure_gain)
   bool motion_blur = false;         // sample ray times over the exposure
   double full_well_e = 6000.0;      // electrons at white (sets the shot noise) [e-]
   double read_noise_e = 8.0;        // read noise standard deviation [e-]
@@ -169,7 +169,7 @@ struct Scenario {
   std::string source_path;     // file it was loaded from (for messages)
   std::string description;
   double duration_s = 10.0;    // length of the sequence [s]
-  uint64_t seed = 1;           // master seed (noise, textures not seeded explicitly)
+  uint64_t seed = 1;           // master seed of sensor noise, pixel jitter and sample times (textures have their own seeds)
   FloorPlan floor_plan;
   CameraModel camera;
   Robot robot;

@@ -183,7 +183,8 @@ class Builder {
         const Vec3f c = At(p, z);
         world_.static_mesh.AddQuad(c + Vec3f(-h, h, 0), c + Vec3f(h, h, 0), c + Vec3f(h, -h, 0),
                                    c + Vec3f(-h, -h, 0), face);
-        // Normalised so a panel lights the floor 2.5 m below it to irradiance 1 (times intensity).
+        // Scaled so a panel 2.5 m above a floor point gives it irradiance 1 x intensity before the
+        // light's reach window (LightGrid) fades it.
         world_.lights.push_back({c - Vec3f(0, 0, 0.05f), float(lighting.intensity * 2.5 * 2.5)});
       }
     }
