@@ -101,44 +101,95 @@ struct ShadeContext {
   const Eigen::Matrix3f* world_from_object_rot;
   int movers;
   int steps;
-  float footprint_scale;  // world size of one sample at unit distance [m]
+  float pixel_footprint;  // world size of one pixel at unit z-depth [m] (1 / fx)
 };
 
-float Shade(const ShadeContext& ctx, const RTCRayHit16& rh, int i) {
-  const unsigned instance = rh.hit.instID[0][i];
-  if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) return 0.0f;
-  const Vec3f dir(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-  const Vec3f point =
-      Vec3f(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]) + dir * rh.ray.tfar[i];
+// A ray's hit on a surface. Every mesh is made of planar quads (Mesh::AddQuad), triangles
+// 2k and 2k + 1 forming quad k, so (instance, prim / 2) names the planar surface hit.
+struct SurfaceHit {
+  Vec3f point;
+  Vec3f dir;  // the ray direction (z = 1 in the camera, so t is the z-depth)
+  float t;
+  float time;
+  unsigned instance;
+  unsigned prim;
+  uint64_t Surface() const { return (uint64_t(instance) << 32) | (prim >> 1); }
+};
+
+inline bool GetHit(const RTCRayHit16& rh, int i, SurfaceHit& hit) {
+  if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) return false;
+  hit.dir = Vec3f(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+  hit.t = rh.ray.tfar[i];
+  hit.point = Vec3f(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]) + hit.dir * hit.t;
+  hit.time = rh.ray.time[i];
+  hit.instance = rh.hit.instID[0][i];
+  hit.prim = rh.hit.primID[i];
+  return true;
+}
+
+// Outgoing radiance at a hit: textured Lambert surface lit by the ceiling panels, or an emitter.
+// footprint_pixels: how many pixels the shading point stands for along each axis (1 when
+// shading once per pixel, 1/n for one of n x n samples) sets the texture filter width.
+float Shade(const ShadeContext& ctx, const SurfaceHit& hit, float footprint_pixels) {
   const Face* face;
-  Vec3f local = point;
+  Vec3f local = hit.point;
   Vec3f normal;
-  if (instance == EmbreeScene::kStaticInstance) {
-    face = &ctx.world->static_mesh.faces[rh.hit.primID[i]];
+  if (hit.instance == EmbreeScene::kStaticInstance) {
+    face = &ctx.world->static_mesh.faces[hit.prim];
     normal = face->normal;
   } else {
-    const int k = int(instance) - 1;
-    face = &ctx.world->mover_meshes[k].faces[rh.hit.primID[i]];
+    const int k = int(hit.instance) - 1;
+    face = &ctx.world->mover_meshes[k].faces[hit.prim];
     int step = 0;
     float alpha = 0;
-    if (ctx.steps == 3) ShutterSegment(rh.ray.time[i], step, alpha);
+    if (ctx.steps == 3) ShutterSegment(hit.time, step, alpha);
     // Nearest shutter step for the texture frame: the blur between steps is sub-millimetre.
     const int s = ctx.steps == 3 ? step + (alpha > 0.5f ? 1 : 0) : 0;
     const Mat34f& m = ctx.object_from_world[s * ctx.movers + k];
-    local = m.leftCols<3>() * point + m.col(3);
+    local = m.leftCols<3>() * hit.point + m.col(3);
     normal = ctx.world_from_object_rot[s * ctx.movers + k] * face->normal;
   }
   const Material& material = ctx.world->materials[face->material];
   if (!material.texture) return material.emission;
   const Vec3f d = local - face->origin;
-  const float dir_norm = dir.norm();
-  float cos_view = normal.dot(dir) / dir_norm;
-  if (cos_view > 0) normal = -normal;  // shade the side the ray sees
-  cos_view = std::max(std::abs(cos_view), 0.05f);
-  const float footprint = rh.ray.tfar[i] * dir_norm * ctx.footprint_scale / std::sqrt(cos_view);
+  const float dir_norm2 = hit.dir.squaredNorm();
+  const float facing = normal.dot(hit.dir);
+  if (facing > 0) normal = -normal;  // shade the side the ray sees
+  // |cos| of the viewing angle, floored so grazing hits do not blur without bound.
+  const float cos_view = std::max(std::abs(facing) / std::sqrt(dir_norm2), 0.05f);
+  const float footprint =
+      hit.t * std::sqrt(dir_norm2 / cos_view) * ctx.pixel_footprint * footprint_pixels;
   const float albedo =
       material.texture->Sample(d.dot(face->u_axis), d.dot(face->v_axis), footprint);
-  return albedo * ctx.lights->Irradiance(point, normal);
+  return albedo * ctx.lights->Irradiance(hit.point, normal);
+}
+
+// Multisample shading of one pixel: its n x n samples are grouped by the surface they hit and
+// each surface is shaded once, at the mean of its samples' hit points with a one-pixel texture
+// footprint, weighted by its share of the samples. Edges between surfaces keep the full
+// n x n anti-aliasing; a pixel inside one surface costs one texture lookup instead of n x n
+// (the mip-mapped texture is already filtered to the pixel). Misses contribute no light.
+float ShadePixel(const ShadeContext& ctx, const SurfaceHit* hits, const bool* valid, int samples) {
+  float radiance = 0;
+  uint64_t done[64];
+  int groups = 0;
+  for (int s = 0; s < samples; ++s) {
+    if (!valid[s]) continue;
+    const uint64_t surface = hits[s].Surface();
+    if (std::find(done, done + groups, surface) != done + groups) continue;
+    done[groups++] = surface;
+    SurfaceHit mean = hits[s];
+    int count = 1;
+    for (int r = s + 1; r < samples; ++r) {
+      if (valid[r] && hits[r].Surface() == surface) {
+        mean.point += hits[r].point, mean.t += hits[r].t, ++count;
+      }
+    }
+    mean.point /= float(count);
+    mean.t /= float(count);
+    radiance += Shade(ctx, mean, 1.0f) * count;
+  }
+  return radiance / samples;
 }
 
 // Builds 16-ray packets over a 4x4 pixel block for one sample index of a view.
@@ -253,7 +304,7 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
                          world_from_object_rot_.data(),
                          int(mover_ids_.size()),
                          scene_.time_steps(),
-                         float(1.0 / (camera_.fx * n))};
+                         float(1.0 / camera_.fx)};
   const uint64_t view_key = HashKey(seed_, uint64_t(view.frame), uint64_t(view.camera));
   const PacketMaker packets(camera_, view.world_from_cam, view.motion_blur, view_key);
   const RTCScene scene = scene_.top();
@@ -263,6 +314,9 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
   tbb::parallel_for(0, tiling.count(), [&](int tile) {
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
+    // Per block: every sample's hit, pixel-major ([pixel * samples + sample]).
+    std::vector<SurfaceHit> hits(size_t(16) * samples);
+    std::unique_ptr<bool[]> hit_valid(new bool[size_t(16) * samples]);
     uint64_t rays = 0;
     tiling.ForEachBlock(tile, [&](int bx, int by) {
       float radiance[16] = {};
@@ -270,9 +324,20 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
         packets.Make(bx, by, shared_truth ? -1 : s, rh, valid);
         Intersect(scene, valid, rh);
         for (int i = 0; i < 16; ++i) {
-          if (valid[i]) radiance[i] += Shade(ctx, rh, i), ++rays;
+          rays += valid[i] ? 1 : 0;
+          if (samples == 1) {
+            SurfaceHit hit;
+            if (valid[i] && GetHit(rh, i, hit)) radiance[i] = Shade(ctx, hit, 1.0f);
+          } else {
+            hit_valid[i * samples + s] = valid[i] && GetHit(rh, i, hits[i * samples + s]);
+          }
         }
         if (truth && shared_truth) StoreTruth(rh, valid, bx, by, *truth);
+      }
+      if (samples > 1) {
+        for (int i = 0; i < 16; ++i) {
+          radiance[i] = ShadePixel(ctx, &hits[i * samples], &hit_valid[i * samples], samples);
+        }
       }
       if (truth && !shared_truth) {
         packets.Make(bx, by, -1, rh, valid);
@@ -283,7 +348,7 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
       for (int i = 0; i < 16; ++i) {
         if (valid[i]) {
           const int x = bx + (i & 3), y = by + (i >> 2);
-          image.at(x, y) = sensor_->Expose(radiance[i] / samples, x, y, view_key);
+          image.at(x, y) = sensor_->Expose(radiance[i], x, y, view_key);
         }
       }
     });
