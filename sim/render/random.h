@@ -31,6 +31,7 @@ inline void Gaussian2(uint64_t h, float& g0, float& g1) {
 }
 
 // Purposes keep the streams of different uses apart.
-enum class RandomPurpose : uint64_t { kPixelJitter = 1, kSampleTime = 2, kSensorNoise = 3 };
+// kPixelJitter: sample positions in the pixel and sample times (one hash per sample).
+enum class RandomPurpose : uint64_t { kPixelJitter = 1, kSensorNoise = 3 };
 
 }  // namespace sim

@@ -48,12 +48,11 @@ float Sensor::Vignetting(int x, int y) const {
   return 1.0f - float(camera_.vignetting) * (dx * dx + dy * dy) * inv_corner2_;
 }
 
-uint8_t Sensor::Expose(float radiance, int x, int y, uint64_t view_key) const {
+uint8_t Sensor::Expose(float radiance, int x, int y, uint64_t noise_key) const {
   float signal = std::max(0.0f, radiance * float(camera_.exposure_gain) * Vignetting(x, y));
   if (camera_.noise) {
     const float electrons = std::min(signal, 1.5f) * full_well_;
-    const uint64_t h =
-        HashKey(view_key, uint64_t(RandomPurpose::kSensorNoise), uint64_t(y) * camera_.width + x);
+    const uint64_t h = Mix64(noise_key ^ (uint64_t(y) * camera_.width + x));
     const float shot = normal_quantiles_[h & ((1u << kQuantileBits) - 1)];
     const float read = normal_quantiles_[(h >> 32) & ((1u << kQuantileBits) - 1)];
     signal = (electrons + std::sqrt(electrons) * shot + read_noise_ * read) / full_well_;

@@ -13,7 +13,8 @@ class Sensor {
  public:
   Sensor(const CameraModel& camera, uint64_t seed);
   // 8-bit value of a pixel that received `radiance` (linear, 1 = white at unit gain).
-  uint8_t Expose(float radiance, int x, int y, uint64_t view_key) const;
+  // noise_key: the view's noise stream (HashKey of seed, frame, camera and kSensorNoise).
+  uint8_t Expose(float radiance, int x, int y, uint64_t noise_key) const;
   // Relative illumination at a pixel (1 at the principal point).
   float Vignetting(int x, int y) const;
 

@@ -164,8 +164,13 @@ float Shade(const ShadeContext& ctx, const SurfaceHit& hit, float footprint_pixe
   return albedo * ctx.lights->Irradiance(hit.point, normal);
 }
 
+// Texture footprint of a once-per-pixel shade, in pixels: the mip filter is about two of its
+// texels wide, so a 0.7-pixel texel makes the texture's blur match the pixel's own box rather
+// than doubling it (1.0 visibly softened walls and cost 10 % of the FAST corners).
+constexpr float kPixelShadeFootprint = 0.7f;
+
 // Multisample shading of one pixel: its n x n samples are grouped by the surface they hit and
-// each surface is shaded once, at the mean of its samples' hit points with a one-pixel texture
+// each surface is shaded once, at the mean of its samples' hit points with a pixel-sized texture
 // footprint, weighted by its share of the samples. Edges between surfaces keep the full
 // n x n anti-aliasing; a pixel inside one surface costs one texture lookup instead of n x n
 // (the mip-mapped texture is already filtered to the pixel). Misses contribute no light.
@@ -187,7 +192,7 @@ float ShadePixel(const ShadeContext& ctx, const SurfaceHit* hits, const bool* va
     }
     mean.point /= float(count);
     mean.t /= float(count);
-    radiance += Shade(ctx, mean, 1.0f) * count;
+    radiance += Shade(ctx, mean, kPixelShadeFootprint) * count;
   }
   return radiance / samples;
 }
@@ -211,25 +216,28 @@ class PacketMaker {
   // sample < 0: the pixel-centre ray at the frame time (ground truth, or 1 spp).
   void Make(int bx, int by, int sample, RTCRayHit16& rh, int* valid) const {
     const int samples = n_ * n_;
+    const float sx = sample >= 0 ? float(sample % n_) : 0.0f;
+    const float sy = sample >= 0 ? float(sample / n_) : 0.0f;
+    const float inv_n = 1.0f / float(n_);
+    const Mat34f& fixed = world_from_cam_[1];
     for (int i = 0; i < 16; ++i) {
       const int x = bx + (i & 3), y = by + (i >> 2);
       valid[i] = (x < width_ && y < height_) ? -1 : 0;
       float jx = 0.5f, jy = 0.5f, time = 0.5f;
       if (sample >= 0) {
-        const uint64_t pixel = uint64_t(y) * width_ + x;
-        const uint64_t h =
-            HashKey(view_key_, uint64_t(RandomPurpose::kPixelJitter), pixel, uint64_t(sample));
-        jx = ((sample % n_) + UnitFloat(h)) / n_;
-        jy = ((sample / n_) + UnitFloat(Mix64(h))) / n_;
+        // One hash per sample gives jitter x, y and the sample time (21 bits each).
+        const uint64_t h = Mix64(view_key_ ^ ((uint64_t(y) * width_ + x) << 8 | uint64_t(sample)));
+        constexpr float kUnit21 = 1.0f / float(1 << 21);
+        jx = (sx + float(h >> 43) * kUnit21) * inv_n;
+        jy = (sy + float((h >> 22) & 0x1FFFFF) * kUnit21) * inv_n;
         if (motion_blur_) {  // stratified over the exposure
-          time = (sample + UnitFloat(HashKey(view_key_, uint64_t(RandomPurpose::kSampleTime), pixel,
-                                             uint64_t(sample)))) /
-                 samples;
+          time = (sample + float((h >> 1) & 0x1FFFFF) * kUnit21) / samples;
         }
       }
-      const Mat34f cam = CameraAt(time);
       // Unnormalised direction with z = 1 in the camera: the hit distance is the z-depth.
       const Vec3f d_cam((x + jx - cx_) * inv_fx_, (y + jy - cy_) * inv_fy_, 1.0f);
+      const Mat34f blurred = motion_blur_ ? CameraAt(time) : Mat34f();
+      const Mat34f& cam = motion_blur_ ? blurred : fixed;
       const Vec3f d = cam.leftCols<3>() * d_cam;
       rh.ray.org_x[i] = cam(0, 3), rh.ray.org_y[i] = cam(1, 3), rh.ray.org_z[i] = cam(2, 3);
       rh.ray.dir_x[i] = d.x(), rh.ray.dir_y[i] = d.y(), rh.ray.dir_z[i] = d.z();
@@ -306,7 +314,9 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
                          scene_.time_steps(),
                          float(1.0 / camera_.fx)};
   const uint64_t view_key = HashKey(seed_, uint64_t(view.frame), uint64_t(view.camera));
-  const PacketMaker packets(camera_, view.world_from_cam, view.motion_blur, view_key);
+  const PacketMaker packets(camera_, view.world_from_cam, view.motion_blur,
+                            HashKey(view_key, uint64_t(RandomPurpose::kPixelJitter)));
+  const uint64_t noise_key = HashKey(view_key, uint64_t(RandomPurpose::kSensorNoise));
   const RTCScene scene = scene_.top();
   // With one sample per pixel and no motion blur the image ray goes through the pixel centre at
   // the frame time and doubles as the ground-truth ray; otherwise ground truth gets its own.
@@ -348,7 +358,7 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
       for (int i = 0; i < 16; ++i) {
         if (valid[i]) {
           const int x = bx + (i & 3), y = by + (i >> 2);
-          image.at(x, y) = sensor_->Expose(radiance[i], x, y, view_key);
+          image.at(x, y) = sensor_->Expose(radiance[i], x, y, noise_key);
         }
       }
     });
