@@ -69,6 +69,7 @@ RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions
     r.mrays_per_s_4spp = four.mrays;
   });
   r.ratio = r.mrays_per_s_1spp / r.raw_embree_mrays_per_s;
+  r.ratio_4spp = r.mrays_per_s_4spp / r.raw_embree_mrays_per_s;
   return r;
 }
 
@@ -80,11 +81,11 @@ std::string RenderBenchResult::Table() const {
                 "  %-28s %10.1f %12.2f\n"
                 "  %-28s %10.1f %12.2f\n"
                 "  %-28s %10s %12.2f\n"
-                "  ratio (renderer 1 spp / raw Embree): %.3f (target >= 0.5)\n",
+                "  ratio to raw Embree: %.3f at 1 spp, %.3f at 4 spp (target >= 0.5)\n",
                 width, height, threads, frames, "configuration", "stereo fps", "Mrays/s",
                 "renderer, 1 spp", stereo_fps_1spp, mrays_per_s_1spp, "renderer, 4 spp (2x2)",
                 stereo_fps_4spp, mrays_per_s_4spp, "raw Embree coherent cast", "-",
-                raw_embree_mrays_per_s, ratio);
+                raw_embree_mrays_per_s, ratio, ratio_4spp);
   return buffer;
 }
 
@@ -100,6 +101,7 @@ std::string RenderBenchResult::Json() const {
   j["mrays_per_s_4spp"] = mrays_per_s_4spp;
   j["raw_embree_mrays_per_s"] = raw_embree_mrays_per_s;
   j["ratio"] = ratio;
+  j["ratio_4spp"] = ratio_4spp;
   return j.dump(2) + "\n";
 }
 

@@ -1,6 +1,7 @@
 // `mmvo bench render`: stereo frames/s and primary Mrays/s of the full renderer at 1 and 4
 // samples per pixel, beside a raw Embree coherent-ray cast of the same scene and view, all in
-// one run. The ratio (renderer Mrays/s at 1 spp over raw Embree Mrays/s) is the figure.
+// one run. The ratio (renderer Mrays/s over raw Embree Mrays/s) is the figure, at 1 spp and at
+// the default 2x2 supersampling (where per-pixel shading amortises over the samples).
 #pragma once
 
 #include <string>
@@ -22,7 +23,8 @@ struct RenderBenchResult {
   double mrays_per_s_1spp = 0;
   double mrays_per_s_4spp = 0;
   double raw_embree_mrays_per_s = 0;
-  double ratio = 0;  // mrays_per_s_1spp / raw_embree_mrays_per_s
+  double ratio = 0;       // mrays_per_s_1spp / raw_embree_mrays_per_s
+  double ratio_4spp = 0;  // mrays_per_s_4spp / raw_embree_mrays_per_s (the default camera)
 
   std::string Table() const;
   std::string Json() const;

@@ -128,8 +128,9 @@ void CommandTable::AddBench(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   render->add_option("--json", f.json,
-                     "also write stereo_fps_1spp, stereo_fps_4spp, mrays_per_s_1spp,\n"
-                     "raw_embree_mrays_per_s and ratio to this JSON file");
+                     "also write the figures to this JSON file: stereo_fps_1spp, stereo_fps_4spp,\n"
+                     "mrays_per_s_1spp, mrays_per_s_4spp, raw_embree_mrays_per_s, ratio (1 spp),\n"
+                     "ratio_4spp, and width, height, threads, frames");
   runners_.emplace_back(render, [&f] { return RunBenchRender(f); });
 }
 
