@@ -4,3 +4,18 @@ mmvo_test(cli_test SOURCES cli_test.cc DEPS)
 target_compile_definitions(cli_test PRIVATE MMVO_BINARY="$<TARGET_FILE:mmvo>")
 add_dependencies(cli_test mmvo)
 mmvo_test(layering_test SOURCES layering_test.cc DEPS)
+
+# Longer suites, outside the default run (tools/test.sh runs -L 'unit|gate').
+# paper: writes the whole of sequence I (2100 stereo frames, about 3 minutes on 2 cores) and
+# checks the dataset is complete.
+add_test(NAME simulate_paper_seq1
+  COMMAND ${CMAKE_COMMAND} -DMMVO=$<TARGET_FILE:mmvo>
+          -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/paper/seq1_l_shaped_static.yaml
+          -DOUT=${CMAKE_BINARY_DIR}/paper_seq1 -DFRAMES=2100
+          -P ${PROJECT_SOURCE_DIR}/tests/simulate_and_count.cmake)
+set_tests_properties(simulate_paper_seq1 PROPERTIES LABELS paper TIMEOUT 1800)
+# bench: the render benchmark end to end (its figures are read, not asserted).
+add_test(NAME bench_render
+  COMMAND mmvo bench render ${PROJECT_SOURCE_DIR}/scenarios/paper/seq3_l_shaped_one_box.yaml
+          --frames 30 --first-frame 300 --json ${CMAKE_BINARY_DIR}/bench_render.json)
+set_tests_properties(bench_render PROPERTIES LABELS bench TIMEOUT 900)

@@ -48,6 +48,6 @@ robot:
 movers:
   - id: 1
     name: walker
-    size: [1.0, 0.7, 1.7]
+    size: [0.7, 1.0, 1.7]  # 0.7 m along its heading, 1.0 m wide as seen from behind
     texture: {name: crate, seed: 95}
     script: {type: lead, gap_min_m: 1.5, gap_max_m: 4.0, gap_period_s: 16}
