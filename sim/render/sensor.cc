@@ -24,7 +24,7 @@ double NormalQuantile(double p) {
 
 }  // namespace
 
-Sensor::Sensor(const CameraModel& camera, uint64_t seed)
+Sensor::Sensor(const CameraModel& camera)
     : camera_(camera),
       full_well_(float(camera.full_well_e)),
       read_noise_(float(camera.read_noise_e)) {
@@ -40,7 +40,6 @@ Sensor::Sensor(const CameraModel& camera, uint64_t seed)
   for (int i = 0; i < (1 << kQuantileBits); ++i) {
     normal_quantiles_[i] = float(NormalQuantile((i + 0.5) / (1 << kQuantileBits)));
   }
-  (void)seed;
 }
 
 float Sensor::Vignetting(int x, int y) const {

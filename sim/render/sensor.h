@@ -11,7 +11,7 @@ namespace sim {
 
 class Sensor {
  public:
-  Sensor(const CameraModel& camera, uint64_t seed);
+  explicit Sensor(const CameraModel& camera);
   // 8-bit value of a pixel that received `radiance` (linear, 1 = white at unit gain).
   // noise_key: the view's noise stream (HashKey of seed, frame, camera and kSensorNoise).
   uint8_t Expose(float radiance, int x, int y, uint64_t noise_key) const;

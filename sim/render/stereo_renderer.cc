@@ -42,7 +42,7 @@ StereoRenderer::StereoRenderer(const World& world, const CameraModel& camera,
       seed_(seed),
       scene_(world, camera.motion_blur ? 3 : 1),
       lights_(world.lights, world.ambient),
-      sensor_(std::make_unique<Sensor>(camera, seed)) {
+      sensor_(std::make_unique<Sensor>(camera)) {
   rig_.left =
       mmvo::PinholeCamera{camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy};
   rig_.baseline_m = camera.baseline_m;
