@@ -1,5 +1,7 @@
 #include "mmvo/io/atomic_dir.h"
 
+#include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <stdexcept>
@@ -30,10 +32,12 @@ AtomicDirectory::~AtomicDirectory() {
 
 void AtomicDirectory::Commit() {
   if (fs::exists(final_)) {
-    const fs::path old = staging_.string() + ".old";
-    fs::rename(final_, old);
-    fs::rename(staging_, final_);
-    fs::remove_all(old);
+    // Swap the new folder and the old one in one step (Linux renameat2), so the final name
+    // never goes missing, then delete the old one from the staging name.
+    if (renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) != 0) {
+      throw std::runtime_error(final_.string() + ": cannot replace the existing folder");
+    }
+    fs::remove_all(staging_);
   } else {
     fs::rename(staging_, final_);
   }

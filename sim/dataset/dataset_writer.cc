@@ -41,6 +41,7 @@ const char* ScriptName(MoverScript::Type type) {
 
 std::string ObjectsYaml(const Scenario& scenario) {
   YAML::Emitter out;
+  out.SetDoublePrecision(9);  // 0.6, not 0.59999999999999998
   out << YAML::BeginMap << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
   for (const Mover& m : scenario.movers) {
     out << YAML::BeginMap;
@@ -75,12 +76,6 @@ std::string OrbSlamSettings(const Scenario& scenario, const mmvo::StereoRig& rig
 
 std::string MetaJson(const Scenario& scenario, const DatasetTrajectories& t, bool gt_only,
                      const Pose3& base_from_cam0) {
-  double length = 0;
-  for (size_t i = 1; i < t.world_from_base.size(); ++i) {
-    length +=
-        (t.world_from_base[i].pose.translation() - t.world_from_base[i - 1].pose.translation())
-            .norm();
-  }
   nlohmann::json meta;
   meta["format"] = "mmvo-dataset";
   meta["format_version"] = 1;
@@ -89,7 +84,7 @@ std::string MetaJson(const Scenario& scenario, const DatasetTrajectories& t, boo
   meta["frames"] = t.times_s.size();
   meta["fps"] = scenario.camera.fps;
   meta["images"] = !gt_only;
-  meta["robot_path_length_m"] = length;
+  meta["robot_path_length_m"] = t.path_length_m;
   meta["movers"] = scenario.movers.size();
   const Eigen::Matrix4d m = base_from_cam0.matrix();
   meta["base_from_cam0"] = std::vector<double>(m.data(), m.data() + 16);  // column-major

@@ -16,6 +16,7 @@ struct DatasetTrajectories {
   mmvo::Trajectory world_from_cam0;
   mmvo::Trajectory world_from_base;
   std::vector<mmvo::Trajectory> world_from_objects;  // per mover, scenario order
+  double path_length_m = 0;  // distance the robot base travelled by the last frame [m]
 };
 
 // Writes calib.txt, times.txt, poses.txt, start_pose.tum, gt/cam0.tum, gt/base.tum,

@@ -70,12 +70,13 @@ SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
       if (!options.gt_only) WriteFrameImages(dir.staging(), i, source.Render(i));
       if (options.progress) options.progress(i + 1, total);
     }
+    trajectories.path_length_m = source.robot().DistanceAt(trajectories.times_s.back());
     WriteDatasetFiles(dir.staging(), scenario, source.rig(), source.base_from_cam0(), trajectories,
                       options.gt_only);
     dir.Commit();
     summary.frames = total;
     summary.duration_s = trajectories.times_s.back();
-    summary.path_length_m = source.robot().DistanceAt(summary.duration_s);
+    summary.path_length_m = trajectories.path_length_m;
     summary.rays_cast = source.rays_cast();
   });
   return summary;
