@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "sim/dataset/frame_source.h"
 
@@ -52,7 +53,17 @@ double TimeRaw(const Scenario& scenario, const RenderBenchOptions& o) {
 
 }  // namespace
 
+std::string RenderBenchOptions::Check() const {
+  if (frames < 1) return "frames must be >= 1, got " + std::to_string(frames);
+  if (first_frame < 0) return "first_frame must be >= 0, got " + std::to_string(first_frame);
+  if (threads < 1) return "threads must be >= 1, got " + std::to_string(threads);
+  return "";
+}
+
 RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions& options) {
+  if (const std::string error = options.Check(); !error.empty()) {
+    throw std::invalid_argument("bench render options: " + error);
+  }
   RenderBenchResult r;
   r.width = scenario.camera.width;
   r.height = scenario.camera.height;

@@ -14,6 +14,9 @@ struct RenderBenchOptions {
   int frames = 30;      // frames rendered per configuration
   int first_frame = 0;  // frame index to start at
   int threads = 2;      // worker threads
+
+  // Empty when valid, else what is wrong.
+  std::string Check() const;
 };
 
 struct RenderBenchResult {

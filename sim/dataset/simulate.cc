@@ -5,6 +5,7 @@
 #include <tbb/task_group.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <thread>
 
 #include "mmvo/io/atomic_dir.h"
@@ -43,8 +44,18 @@ void MakeFolders(const fs::path& root, bool gt_only) {
 
 }  // namespace
 
+std::string SimulateOptions::Check() const {
+  if (threads < 0) return "threads must be >= 0 (0 = all cores), got " + std::to_string(threads);
+  if (max_frames < -1)
+    return "max_frames must be >= 0 or -1 (all), got " + std::to_string(max_frames);
+  return "";
+}
+
 SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
                          const SimulateOptions& options) {
+  if (const std::string error = options.Check(); !error.empty()) {
+    throw std::invalid_argument("simulate options: " + error);
+  }
   Scenario scenario = scenario_in;
   if (options.seed) scenario.seed = *options.seed;
   const int threads = options.threads > 0 ? options.threads

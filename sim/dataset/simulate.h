@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "sim/scenario/scenario.h"
 
@@ -17,6 +18,9 @@ struct SimulateOptions {
   bool gt_only = false;          // poses and metadata only, no images
   // Called after each frame with (frames done, frames in all); may be empty.
   std::function<void(int, int)> progress;
+
+  // Empty when valid, else what is wrong.
+  std::string Check() const;
 };
 
 struct SimulateSummary {

@@ -102,5 +102,15 @@ TEST(Simulate, GtOnlyWritesPosesWithoutImages) {
   EXPECT_FALSE(fs::exists(out / "image_0"));
 }
 
+TEST(Simulate, BadOptionsAreRejectedBeforeAnythingIsWritten) {
+  SimulateOptions options;
+  options.threads = -1;
+  EXPECT_NE(options.Check(), "");
+  const fs::path out = fs::temp_directory_path() / "mmvo_bad_options";
+  fs::remove_all(out);
+  EXPECT_THROW(Simulate(MovingScene(), out, options), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace sim
