@@ -77,6 +77,8 @@ TEST(Cli, BadFlagsExitWithStatus2) {
   EXPECT_EQ(RunMmvo("simulate").status, 2);
   EXPECT_EQ(RunMmvo("simulate no_such_file.yaml -o /tmp/x").status, 2);
   EXPECT_EQ(RunMmvo("frobnicate").status, 2);
+  EXPECT_EQ(
+      RunMmvo("simulate scenarios/paper/seq1_l_shaped_static.yaml -o /tmp/x --frames 0").status, 2);
 }
 
 TEST(Cli, HelpExplainsEveryFlag) {

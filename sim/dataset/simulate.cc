@@ -46,8 +46,9 @@ void MakeFolders(const fs::path& root, bool gt_only) {
 
 std::string SimulateOptions::Check() const {
   if (threads < 0) return "threads must be >= 0 (0 = all cores), got " + std::to_string(threads);
-  if (max_frames < -1)
-    return "max_frames must be >= 0 or -1 (all), got " + std::to_string(max_frames);
+  if (max_frames == 0 || max_frames < -1) {
+    return "max_frames must be >= 1 or -1 (all), got " + std::to_string(max_frames);
+  }
   return "";
 }
 

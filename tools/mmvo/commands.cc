@@ -97,7 +97,7 @@ void CommandTable::AddSimulate(CLI::App& app) {
   cmd->add_option("-o,--output", f.output, "dataset folder to write (replaced on success)")
       ->required();
   cmd->add_option("--frames", f.frames, "write only the first N frames (default: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", f.threads,
                   "worker threads (default 0 = all cores); output bytes do not depend on it")
       ->check(CLI::NonNegativeNumber);
