@@ -37,16 +37,11 @@ Timing TimeRenderer(const Scenario& scenario, int samples_per_axis, const Render
 
 double TimeRaw(const Scenario& scenario, const RenderBenchOptions& o) {
   FrameSource source(scenario, true);
+  source.renderer()->CastRawStereo(source.State(o.first_frame));  // warm-up
   uint64_t rays = 0;
-  source.renderer()->CastRaw(source.State(o.first_frame).world_from_cam0[1],
-                             source.State(o.first_frame));
   const auto start = Clock::now();
   for (int i = 0; i < o.frames; ++i) {
-    const FrameState state = source.State(o.first_frame + i);
-    // Two views per stereo frame, as the renderer casts.
-    rays += source.renderer()->CastRaw(state.world_from_cam0[1], state);
-    rays +=
-        source.renderer()->CastRaw(state.world_from_cam0[1] * source.rig().LeftFromRight(), state);
+    rays += source.renderer()->CastRawStereo(source.State(o.first_frame + i));
   }
   return rays / Seconds(start, Clock::now()) * 1e-6;
 }

@@ -366,8 +366,13 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
   });
 }
 
-uint64_t StereoRenderer::CastRaw(const Pose3& world_from_cam, const FrameState& state) {
+uint64_t StereoRenderer::CastRawStereo(const FrameState& state) {
   PrepareMovers(state);
+  return CastRaw(state.world_from_cam0[1]) +
+         CastRaw(state.world_from_cam0[1] * rig_.LeftFromRight());
+}
+
+uint64_t StereoRenderer::CastRaw(const Pose3& world_from_cam) {
   const Tiling tiling(camera_.width, camera_.height);
   const Mat34f cams[3] = {ToMat34f(world_from_cam), ToMat34f(world_from_cam),
                           ToMat34f(world_from_cam)};

@@ -40,8 +40,9 @@ class StereoRenderer {
 
   StereoFrame Render(const FrameState& state);
   // Baseline for `mmvo bench render`: the same scene and view, one coherent pixel-centre ray per
-  // pixel, packets and tiles as Render, no shading. Returns the number of rays cast.
-  uint64_t CastRaw(const Pose3& world_from_cam, const FrameState& state);
+  // pixel, packets and tiles as Render, no shading. The movers are placed once per frame, as
+  // Render does, for both views. Returns the number of rays cast.
+  uint64_t CastRawStereo(const FrameState& state);
 
   mmvo::StereoRig rig() const { return rig_; }
   // Primary rays cast so far by Render (images and ground truth).
@@ -51,6 +52,7 @@ class StereoRenderer {
   struct View;
   void RenderView(const View& view, mmvo::Image8& image, StereoFrame* truth);
   void PrepareMovers(const FrameState& state);
+  uint64_t CastRaw(const Pose3& world_from_cam);
   void StoreTruth(const RTCRayHit16& rh, const int* valid, int bx, int by,
                   StereoFrame& truth) const;
 
