@@ -66,34 +66,78 @@ TEST(Render, DepthOfWallsAtKnownDistanceWithin1mm) {
   EXPECT_LE(worst, 1.0) << "worst wall depth error " << worst << " mm exceeds 1 mm";
 }
 
-TEST(Render, InstanceMaskEqualsProjectedSilhouette) {
-  Scenario scenario = testing::StraightCorridor(10.0, 2.0, 2.7, 5.0);
-  testing::AddStaticBox(scenario, 7, Vec2(7.0, 0.1), Vec3(0.6, 0.5, 0.9), 0.4);
-  FrameSource source(scenario, true);
-  const StereoFrame frame = source.Render(0);
-  const FrameTruth truth = source.Truth(0);
-  const mmvo::PinholeCamera camera = source.rig().left;
+// Mismatches between the instance mask and the projected convex silhouette of box `id` whose
+// half size is `half`; pixels within 0.01 px of the outline are skipped (round-off decides).
+struct SilhouetteCheck {
+  int inside = 0;
+  int mismatches = 0;
+};
+
+SilhouetteCheck CompareSilhouette(const StereoFrame& frame, const FrameTruth& truth,
+                                  const mmvo::PinholeCamera& camera, int id, const Vec3& half) {
   const Pose3 cam_from_object = truth.world_from_cam0.inverse() * truth.world_from_objects[0];
   std::vector<cv::Point2f> corners;
   for (int i = 0; i < 8; ++i) {
-    const Vec3 c((i & 1 ? 0.3 : -0.3), (i & 2 ? 0.25 : -0.25), (i & 4 ? 0.45 : -0.45));
+    const Vec3 c((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
+                 (i & 4 ? 1 : -1) * half.z());
     const Vec2 p = camera.Project(cam_from_object * c);
     corners.emplace_back(float(p.x()), float(p.y()));
   }
   std::vector<cv::Point2f> hull;
   cv::convexHull(corners, hull);
-  int inside = 0, mismatches = 0;
+  SilhouetteCheck check;
   for (int y = 0; y < camera.height; ++y) {
     for (int x = 0; x < camera.width; ++x) {
       const double signed_px = cv::pointPolygonTest(hull, cv::Point2f(x + 0.5f, y + 0.5f), true);
-      if (std::abs(signed_px) < 0.01) continue;  // on the outline: float round-off decides
+      if (std::abs(signed_px) < 0.01) continue;
       const bool expect_box = signed_px > 0;
-      inside += expect_box;
-      mismatches += expect_box != (frame.instance.at(x, y) == 7);
+      check.inside += expect_box;
+      check.mismatches += expect_box != (frame.instance.at(x, y) == id);
     }
   }
-  EXPECT_GT(inside, 2000);
-  EXPECT_EQ(mismatches, 0) << mismatches << " pixels disagree with the projected silhouette";
+  return check;
+}
+
+TEST(Render, InstanceMaskEqualsProjectedSilhouette) {
+  Scenario scenario = testing::StraightCorridor(10.0, 2.0, 2.7, 5.0);
+  testing::AddStaticBox(scenario, 7, Vec2(7.0, 0.1), Vec3(0.6, 0.5, 0.9), 0.4);
+  FrameSource source(scenario, true);
+  const SilhouetteCheck check = CompareSilhouette(source.Render(0), source.Truth(0),
+                                                  source.rig().left, 7, Vec3(0.3, 0.25, 0.45));
+  EXPECT_GT(check.inside, 2000);
+  EXPECT_EQ(check.mismatches, 0) << check.mismatches << " pixels disagree with the silhouette";
+}
+
+// With motion blur the images integrate over the shutter, but ground truth must still be the
+// scene at the frame time: a spinning box's mask equals its silhouette at that instant.
+TEST(Render, MotionBlurKeepsGroundTruthAtTheFrameTime) {
+  for (int supersampling : {1, 2}) {
+    Scenario scenario = testing::StraightCorridor(10.0, 2.0, 2.7, 5.0);
+    testing::AddStaticBox(scenario, 7, Vec2(7.0, 0.1), Vec3(0.6, 0.5, 0.9), 0.4);
+    scenario.movers[0].script.yaw_rate_rad_s = 3.0;  // fast: 1.7 degrees per 10 ms exposure
+    scenario.camera.motion_blur = true;
+    scenario.camera.exposure_s = 0.02;
+    scenario.camera.supersampling = supersampling;
+    FrameSource source(scenario, true);
+    const int frame = 45;  // spun up
+    const StereoFrame blurred = source.Render(frame);
+    const SilhouetteCheck check = CompareSilhouette(blurred, source.Truth(frame), source.rig().left,
+                                                    7, Vec3(0.3, 0.25, 0.45));
+    EXPECT_GT(check.inside, 2000);
+    EXPECT_EQ(check.mismatches, 0) << "supersampling " << supersampling;
+    // And the blur is there: the box's pixels differ from a render with a closed shutter.
+    scenario.camera.motion_blur = false;
+    FrameSource sharp_source(scenario, true);
+    const StereoFrame sharp = sharp_source.Render(frame);
+    double difference = 0;
+    int pixels = 0;
+    for (size_t i = 0; i < sharp.instance.pixels.size(); ++i) {
+      if (sharp.instance.pixels[i] != 7) continue;
+      difference += std::abs(int(sharp.left.pixels[i]) - int(blurred.left.pixels[i]));
+      ++pixels;
+    }
+    EXPECT_GT(difference / pixels, 1.0) << "motion blur changes the moving box's pixels";
+  }
 }
 
 // Sub-pixel horizontal shift d of the right image against the left (right(x - d) = left(x))
