@@ -194,27 +194,40 @@ double MeasureDisparity(const mmvo::Image8& left, const mmvo::Image8& right, int
   return d;
 }
 
-TEST(Render, DisparityEqualsFxBaselineOverDepth) {
-  // Looking at the end wall 2.15 m ahead: a fronto-parallel textured plane, disparity 19.53 px.
+// Disparity errors of textured patches of the end wall 2.15 m ahead (fronto-parallel, disparity
+// 19.53 px), for one wall texture.
+std::vector<double> DisparityErrors(const TextureSpec& wall) {
   Scenario scenario = testing::StraightCorridor(10.0, 4.0, 2.7, 7.75);
+  scenario.floor_plan.corridors[0].wall = wall;
   scenario.camera.supersampling = 2;  // the default camera: stochastic 2x2 samples
   FrameSource source(scenario, true);
   const StereoFrame frame = source.Render(0);
   const mmvo::StereoRig rig = source.rig();
-  // Per-patch errors mix the renderer's geometry with the matcher's own scatter (jittered
-  // samples differ between the two images); the mean signed error is the geometric bias.
   std::vector<double> errors;
   for (int y = 120; y < 260; y += 10) {
     for (int x = 260; x < 420; x += 10) {
-      const double z = frame.depth_mm.at(x, y) / 1000.0;
-      const double expected = rig.Disparity(z);
+      const double expected = rig.Disparity(frame.depth_mm.at(x, y) / 1000.0);
       const int near = int(std::lround(expected));
       const double measured =
           MeasureDisparity(frame.left, frame.right, x, y, 10, near - 2, near + 2);
       if (!std::isnan(measured)) errors.push_back(measured - expected);
     }
   }
-  ASSERT_GT(errors.size(), 100u) << "too few textured patches to measure disparity";
+  return errors;
+}
+
+TEST(Render, DisparityEqualsFxBaselineOverDepth) {
+  // Per-patch errors mix the renderer's geometry with the matcher's own bias and scatter (its
+  // linear interpolation favours whole pixels on sharp edges, and the jittered samples differ
+  // between the two images), and that bias changes sign from texture to texture; over three
+  // kinds of wall the mean signed error is the renderer's geometric bias.
+  std::vector<double> errors;
+  for (const TextureSpec& wall :
+       {TextureSpec{"poster", 21}, TextureSpec{"brick", 5, 1.0, 2.0}, TextureSpec{"crate", 5}}) {
+    const std::vector<double> e = DisparityErrors(wall);
+    EXPECT_GT(e.size(), 100u) << "too few textured patches on a " << wall.name << " wall";
+    errors.insert(errors.end(), e.begin(), e.end());
+  }
   double mean = 0;
   for (double e : errors) mean += e / errors.size();
   std::vector<double> absolute;
