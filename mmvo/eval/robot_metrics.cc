@@ -1,0 +1,107 @@
+#include "mmvo/eval/robot_metrics.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace mmvo {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kFailCoverage = 0.9;        // Table I: FAILED below 90 % coverage ...
+constexpr double kFailDriftFraction = 0.05;  // ... or position RMSE above 5 % of the distance
+
+double Rms(const std::vector<double>& values) {
+  if (values.empty()) return 0;
+  double sum = 0;
+  for (double v : values) sum += v * v;
+  return std::sqrt(sum / values.size());
+}
+
+// Position and rotation errors of the matched pairs after applying `align` to the estimate.
+void PoseErrors(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate,
+                const Pose3& align, std::vector<double>& position, std::vector<double>& angle) {
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const Pose3 aligned = align * estimate[i];
+    position.push_back((truth[i].translation() - aligned.translation()).norm());
+    angle.push_back(RotationAngle(truth[i].linear().transpose() * aligned.linear()) * kRadToDeg);
+  }
+}
+
+Pose3 UmeyamaAlignment(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate) {
+  if (truth.size() < 3) return truth.front() * estimate.front().inverse();
+  Eigen::Matrix3Xd from(3, estimate.size()), to(3, truth.size());
+  for (size_t i = 0; i < truth.size(); ++i) {
+    from.col(i) = estimate[i].translation();
+    to.col(i) = truth[i].translation();
+  }
+  Pose3 align = Pose3::Identity();
+  align.matrix() = Eigen::umeyama(from, to, /*with_scaling=*/false);
+  return align;
+}
+
+void RelativeErrors(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate,
+                    TrajectoryMetrics& m) {
+  std::vector<double> position, angle;
+  for (size_t i = 0; i + 1 < truth.size(); ++i) {
+    const Pose3 truth_step = truth[i].inverse() * truth[i + 1];
+    const Pose3 estimate_step = estimate[i].inverse() * estimate[i + 1];
+    const Pose3 error = truth_step.inverse() * estimate_step;
+    position.push_back(error.translation().norm());
+    angle.push_back(RotationAngle(error.linear()) * kRadToDeg);
+  }
+  m.rpe_position_m = Rms(position);
+  m.rpe_rotation_deg = Rms(angle);
+}
+
+}  // namespace
+
+std::string MatchOptions::Check() const {
+  return max_time_difference_s >= 0 ? "" : "max_time_difference_s must be >= 0";
+}
+
+std::vector<std::pair<size_t, size_t>> MatchByTime(const Trajectory& truth,
+                                                   const Trajectory& estimate,
+                                                   const MatchOptions& options) {
+  std::vector<std::pair<size_t, size_t>> pairs;
+  size_t j = 0;
+  for (size_t i = 0; i < truth.size() && !estimate.empty(); ++i) {
+    const double t = truth[i].time_s;
+    while (j + 1 < estimate.size() &&
+           std::abs(estimate[j + 1].time_s - t) <= std::abs(estimate[j].time_s - t)) {
+      ++j;
+    }
+    if (std::abs(estimate[j].time_s - t) <= options.max_time_difference_s) pairs.emplace_back(i, j);
+  }
+  return pairs;
+}
+
+TrajectoryMetrics EvaluateTrajectory(const Trajectory& truth, const Trajectory& estimate,
+                                     const MatchOptions& options) {
+  TrajectoryMetrics m;
+  const auto pairs = MatchByTime(truth, estimate, options);
+  m.matched = int(pairs.size());
+  m.coverage = truth.empty() ? 0 : double(pairs.size()) / truth.size();
+  if (pairs.empty()) {
+    m.failed = true;
+    return m;
+  }
+  std::vector<Pose3> gt, est;
+  for (const auto& [i, j] : pairs) gt.push_back(truth[i].pose), est.push_back(estimate[j].pose);
+  for (size_t k = 1; k < gt.size(); ++k) {
+    m.distance_m += (gt[k].translation() - gt[k - 1].translation()).norm();
+  }
+  std::vector<double> position, angle;
+  PoseErrors(gt, est, gt.front() * est.front().inverse(), position, angle);
+  m.rmse_position_m = Rms(position);
+  m.rmse_rotation_deg = Rms(angle);
+  m.drift_percent = m.distance_m > 0 ? 100.0 * position.back() / m.distance_m : 0;
+  std::vector<double> ate_position, ate_angle;
+  PoseErrors(gt, est, UmeyamaAlignment(gt, est), ate_position, ate_angle);
+  m.ate_se3_m = Rms(ate_position);
+  RelativeErrors(gt, est, m);
+  m.failed = m.coverage < kFailCoverage || m.rmse_position_m > kFailDriftFraction * m.distance_m;
+  return m;
+}
+
+}  // namespace mmvo
