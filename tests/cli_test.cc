@@ -73,6 +73,18 @@ TEST(Cli, MoverInsideAWallExitsWithStatus2AndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, EvalOfAMalformedEstimateExitsWithStatus2NamingFileAndLine) {
+  const fs::path root = fs::temp_directory_path() / "mmvo_cli_eval";
+  fs::remove_all(root);
+  fs::create_directories(root / "data" / "gt");
+  fs::create_directories(root / "est");
+  std::ofstream(root / "data" / "gt" / "cam0.tum") << "0 0 0 0 0 0 0 1\n";
+  std::ofstream(root / "est" / "cam0.tum") << "0 0 0 0 0 0 0 1\n0.1 1 2\n";
+  const Result r = RunMmvo("eval " + (root / "data").string() + " " + (root / "est").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cam0.tum:2"), std::string::npos) << r.output;
+}
+
 TEST(Cli, BadFlagsExitWithStatus2) {
   EXPECT_EQ(RunMmvo("simulate").status, 2);
   EXPECT_EQ(RunMmvo("simulate no_such_file.yaml -o /tmp/x").status, 2);

@@ -1,2 +1,3 @@
-mmvo_library(mmvo_eval SOURCES robot_metrics.cc DEPS mmvo_io mmvo_geometry)
-mmvo_test(eval_test SOURCES robot_metrics_test.cc DEPS mmvo_eval)
+mmvo_library(mmvo_eval SOURCES robot_metrics.cc evaluate.cc
+  DEPS mmvo_io mmvo_geometry nlohmann_json::nlohmann_json)
+mmvo_test(eval_test SOURCES robot_metrics_test.cc evaluate_test.cc DEPS mmvo_eval)

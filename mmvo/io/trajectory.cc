@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mmvo/io/input_error.h"
+
 namespace mmvo {
 namespace {
 
@@ -46,7 +48,7 @@ void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory) {
 
 Trajectory ReadTum(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
+  if (!in) throw InputError(path.string() + ": cannot open for reading");
   Trajectory trajectory;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -55,19 +57,18 @@ Trajectory ReadTum(const std::filesystem::path& path) {
     double v[8];
     for (double& x : v) {
       if (!(fields >> x)) {
-        throw std::runtime_error(path.string() + ":" + std::to_string(number) +
-                                 ": expected 8 numbers 't tx ty tz qx qy qz qw'");
+        throw InputError(path.string() + ":" + std::to_string(number) +
+                         ": expected 8 numbers 't tx ty tz qx qy qz qw'");
       }
     }
     std::string extra;
     if (fields >> extra) {
-      throw std::runtime_error(path.string() + ":" + std::to_string(number) +
-                               ": more than 8 fields");
+      throw InputError(path.string() + ":" + std::to_string(number) + ": more than 8 fields");
     }
     Quat q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) {
-      throw std::runtime_error(path.string() + ":" + std::to_string(number) +
-                               ": quaternion is not unit (norm " + Number(q.norm(), 6) + ")");
+      throw InputError(path.string() + ":" + std::to_string(number) +
+                       ": quaternion is not unit (norm " + Number(q.norm(), 6) + ")");
     }
     trajectory.push_back({v[0], MakePose(q, Vec3(v[1], v[2], v[3]))});
   }

@@ -17,7 +17,8 @@ struct StampedPose {
 using Trajectory = std::vector<StampedPose>;
 
 void WriteTum(const std::filesystem::path& path, const Trajectory& trajectory);
-// Throws naming the file and line when a line is not 8 numbers or a quaternion is not unit.
+// Throws InputError naming the file and line when a line is not 8 numbers or a quaternion is
+// not unit, or naming the file when it cannot be read.
 Trajectory ReadTum(const std::filesystem::path& path);
 
 void WriteKittiPoses(const std::filesystem::path& path, const std::vector<Pose3>& poses);

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "mmvo/eval/evaluate.h"
 #include "sim/dataset/render_bench.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -31,12 +32,19 @@ struct BenchRenderFlags {
   std::string json;
 };
 
+struct EvalFlags {
+  std::string dataset;
+  std::string estimate;
+  std::string json;
+};
+
 }  // namespace
 
 // Flag storage lives as long as the command table (CLI11 binds options to it).
 struct CommandTable::Flags {
   SimulateFlags simulate;
   BenchRenderFlags bench_render;
+  EvalFlags eval;
 };
 
 namespace {
@@ -65,6 +73,13 @@ int RunSimulate(const SimulateFlags& f) {
   std::printf("wrote %s: %d frames over %.2f s, robot path %.2f m, %.1f s wall (%.1f frames/s)\n",
               f.output.c_str(), summary.frames, summary.duration_s, summary.path_length_m, wall,
               summary.frames / wall);
+  return 0;
+}
+
+int RunEval(const EvalFlags& f) {
+  const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate);
+  std::printf("%s", evaluation.Table().c_str());
+  if (!f.json.empty()) WriteFileOrThrow(f.json, evaluation.Json());
   return 0;
 }
 
@@ -105,6 +120,26 @@ void CommandTable::AddSimulate(CLI::App& app) {
   cmd->add_flag("--gt-only", f.gt_only,
                 "write poses and metadata only, no images (fast, for planning paths)");
   runners_.emplace_back(cmd, [&f] { return RunSimulate(f); });
+}
+
+void CommandTable::AddEval(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "eval",
+      "Compare an estimate folder with a dataset's ground truth and print a Table-I style\n"
+      "result (robot position and rotation RMSE after aligning the first pose, plus ATE,\n"
+      "RPE and drift). Objects and segmentation are not evaluated yet.");
+  EvalFlags& f = flags_->eval;
+  cmd->add_option("dataset", f.dataset, "dataset folder written by mmvo simulate (reads gt/)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("estimate", f.estimate, "estimate folder (reads cam0.tum)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--json", f.json,
+                  "also write the figures to this JSON file: robot.{rmse_position_m,\n"
+                  "rmse_rotation_deg, ate_se3_m, rpe_position_m, rpe_rotation_deg,\n"
+                  "drift_percent, coverage, failed, distance_m, matched}");
+  runners_.emplace_back(cmd, [&f] { return RunEval(f); });
 }
 
 void CommandTable::AddBench(CLI::App& app) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "mmvo/io/input_error.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/mmvo/commands.h"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mmvo_cli::CommandTable commands;
   commands.AddSimulate(app);
+  commands.AddEval(app);
   commands.AddBench(app);
   try {
     app.parse(argc, argv);
@@ -22,6 +24,9 @@ int main(int argc, char** argv) {
   }
   try {
     return commands.RunSelected();
+  } catch (const mmvo::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
   } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
