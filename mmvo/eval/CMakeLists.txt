@@ -1,4 +1,5 @@
-mmvo_library(mmvo_eval SOURCES robot_metrics.cc evaluate.cc hungarian.cc
+mmvo_library(mmvo_eval SOURCES robot_metrics.cc object_metrics.cc evaluate.cc hungarian.cc
   DEPS mmvo_io mmvo_geometry nlohmann_json::nlohmann_json)
-mmvo_test(eval_test SOURCES robot_metrics_test.cc evaluate_test.cc hungarian_test.cc
+mmvo_test(eval_test
+  SOURCES robot_metrics_test.cc object_metrics_test.cc evaluate_test.cc hungarian_test.cc
   DEPS mmvo_eval)

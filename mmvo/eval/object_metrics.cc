@@ -1,0 +1,70 @@
+#include "mmvo/eval/object_metrics.h"
+
+#include <cmath>
+
+namespace mmvo {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+double Rms(const std::vector<double>& values) {
+  if (values.empty()) return 0;
+  double sum = 0;
+  for (double v : values) sum += v * v;
+  return std::sqrt(sum / values.size());
+}
+
+// Ground-truth poses at the visible times (nearest in time within the tolerance).
+Trajectory VisibleTruth(const Trajectory& truth, const std::vector<double>& visible_times_s,
+                        const MatchOptions& options) {
+  Trajectory visible;
+  for (double t : visible_times_s) visible.push_back({t, Pose3::Identity()});
+  Trajectory out;
+  for (const auto& [v, g] : MatchByTime(visible, truth, options)) out.push_back(truth[g]);
+  return out;
+}
+
+void MotionErrors(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, ObjectMetrics& m) {
+  std::vector<double> position, angle;
+  for (size_t i = 0; i + 1 < gt.size(); ++i) {
+    const Pose3 motion_gt = gt[i + 1] * gt[i].inverse();
+    const Pose3 motion_est = est[i + 1] * est[i].inverse();
+    const Pose3 error = motion_gt.inverse() * motion_est;
+    position.push_back(error.translation().norm());
+    angle.push_back(RotationAngle(error.linear()) * kRadToDeg);
+  }
+  m.motion_error_position_m = Rms(position);
+  m.motion_error_rotation_deg = Rms(angle);
+}
+
+}  // namespace
+
+ObjectMetrics EvaluateObject(const Trajectory& truth, const Trajectory& estimate,
+                             const std::vector<double>& visible_times_s, double sequence_distance_m,
+                             const MatchOptions& options) {
+  ObjectMetrics m;
+  const Trajectory visible = VisibleTruth(truth, visible_times_s, options);
+  const auto pairs = MatchByTime(visible, estimate, options);
+  m.matched = int(pairs.size());
+  m.coverage = visible.empty() ? 0 : double(pairs.size()) / visible.size();
+  if (pairs.empty()) {
+    m.failed = true;
+    return m;
+  }
+  std::vector<Pose3> gt, est;
+  for (const auto& [i, j] : pairs) gt.push_back(visible[i].pose), est.push_back(estimate[j].pose);
+  const Mat3 align = est.front().linear().transpose() * gt.front().linear();
+  std::vector<double> position, angle;
+  for (size_t k = 0; k < gt.size(); ++k) {
+    position.push_back((gt[k].translation() - est[k].translation()).norm());
+    const Mat3 error = gt[k].linear().transpose() * est[k].linear() * align;
+    angle.push_back(RotationAngle(error) * kRadToDeg);
+  }
+  m.rmse_position_m = Rms(position);
+  m.rmse_rotation_deg = Rms(angle);
+  MotionErrors(gt, est, m);
+  m.failed = m.coverage < 0.9 || m.rmse_position_m > 0.05 * sequence_distance_m;
+  return m;
+}
+
+}  // namespace mmvo
