@@ -1,0 +1,46 @@
+// Segmentation quality of the per-feature motion labels against the ground-truth instance ids
+// under the features (DESIGN.md section 7).
+#pragma once
+
+#include <map>
+#include <set>
+#include <vector>
+
+#include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/image.h"
+
+namespace mmvo {
+
+// One frame: each kept feature's estimated label and ground-truth instance (0 = static), and the
+// movers visible in the frame (any instance pixel).
+struct LabelledFrame {
+  int frame = 0;
+  std::vector<int> labels;
+  std::vector<int> instances;
+  std::set<int> visible;
+};
+
+// Looks up the instance under each feature; features outside the image or on an instance
+// boundary (a different id within one pixel) are left out: their truth is ambiguous.
+LabelledFrame AttachInstances(int frame, const std::vector<LabelledFeature>& features,
+                              const Image16& instance);
+
+struct SegmentationMetrics {
+  // Over the sequence: Hungarian matching of labels to instances (0 included) on their
+  // co-occurrence; label -> instance for labels matched with a positive overlap.
+  std::map<int, int> instance_of_label;
+  int false_objects = 0;   // non-zero labels matched to nothing (the static label excepted)
+  int missed_objects = 0;  // movers seen in the features but matched to no label
+  // Per frame: matched again by Hungarian on that frame's co-occurrence; the share of features
+  // whose (label, instance) is not a matched pair, over all features of the sequence.
+  double misclassification = 0;
+  int id_switches = 0;  // CLEAR-MOT: a mover's per-frame label differs from its last one
+  // Per mover: frames from first visibility to the first frame a non-zero label is matched to
+  // it (-1 = never detected).
+  std::map<int, int> frames_to_detect;
+  int features = 0;  // features evaluated
+};
+
+SegmentationMetrics EvaluateSegmentation(const std::vector<LabelledFrame>& frames);
+
+}  // namespace mmvo
