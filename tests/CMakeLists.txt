@@ -19,3 +19,4 @@ add_test(NAME bench_render
   COMMAND mmvo bench render ${PROJECT_SOURCE_DIR}/scenarios/paper/seq3_l_shaped_one_box.yaml
           --frames 30 --first-frame 300 --json ${CMAKE_BINARY_DIR}/bench_render.json)
 set_tests_properties(bench_render PROPERTIES LABELS bench TIMEOUT 900)
+mmvo_test(eval_end_to_end_test SOURCES eval_end_to_end_test.cc DEPS mmvo_eval sim_dataset sim_testing)

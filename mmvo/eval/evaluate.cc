@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/input_error.h"
 
 namespace mmvo {
@@ -13,9 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Trajectory ReadRequired(const fs::path& path, const char* what) {
-  if (!fs::exists(path)) {
-    throw InputError(path.string() + ": missing (" + what + ")");
-  }
+  if (!fs::exists(path)) throw InputError(path.string() + ": missing (" + what + ")");
   return ReadTum(path);
 }
 
@@ -28,11 +27,37 @@ std::string ScenarioName(const fs::path& dataset) {
              : "";
 }
 
-std::string Cell(bool failed, double value, const char* format) {
-  if (failed) return "FAILED";
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), format, value);
-  return buffer;
+// Ground-truth mover trajectories by id, from gt/objects/<id>.tum.
+std::map<int, Trajectory> TruthObjects(const fs::path& dataset) {
+  std::map<int, Trajectory> objects;
+  const fs::path folder = dataset / "gt" / "objects";
+  if (!fs::is_directory(folder)) return objects;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".tum") continue;
+    objects[std::stoi(entry.path().stem().string())] = ReadTum(entry.path());
+  }
+  return objects;
+}
+
+fs::path InstancePath(const fs::path& dataset, int frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.png", frame);
+  return dataset / "gt" / "instance_0" / name;
+}
+
+// Every frame's labelled features with their instances, and the movers' visible frame times.
+std::vector<LabelledFrame> ReadFrames(const fs::path& dataset, const fs::path& estimate,
+                                      const Trajectory& truth, Evaluation& e) {
+  std::vector<LabelledFrame> frames;
+  for (int i = 0; i < int(truth.size()); ++i) {
+    const fs::path instance_path = InstancePath(dataset, i);
+    if (!fs::exists(instance_path)) continue;  // a --gt-only dataset: no segmentation
+    const fs::path labels = LabelPath(estimate, i);
+    std::vector<LabelledFeature> features;
+    if (fs::exists(labels)) features = ReadLabels(labels), ++e.frames_with_labels;
+    frames.push_back(AttachInstances(i, features, ReadPng16(instance_path)));
+  }
+  return frames;
 }
 
 }  // namespace
@@ -47,44 +72,35 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
   e.estimate = estimate.string();
   e.scenario = ScenarioName(dataset);
   const Trajectory truth = ReadRequired(dataset / "gt" / "cam0.tum", "ground truth of the robot");
-  const Trajectory robot = ReadRequired(estimate / "cam0.tum", "the robot's estimate");
-  e.robot = EvaluateTrajectory(truth, robot, options.match);
+  const EstimateFolder folder = ReadEstimateFolder(estimate);
+  if (!fs::exists(estimate / "cam0.tum")) {
+    throw InputError((estimate / "cam0.tum").string() + ": missing (the robot's estimate)");
+  }
+  e.frames = int(truth.size());
+  e.robot = EvaluateTrajectory(truth, folder.cam0, options.match);
+  const std::vector<LabelledFrame> frames = ReadFrames(dataset, estimate, truth, e);
+  e.segmentation = EvaluateSegmentation(frames);
+  std::map<int, int> label_of_mover;
+  for (const auto& [label, id] : e.segmentation.instance_of_label) {
+    if (id != 0) label_of_mover[id] = label;
+  }
+  for (const auto& [id, trajectory] : TruthObjects(dataset)) {
+    ObjectEvaluation object;
+    object.gt_id = id;
+    std::vector<double> visible;
+    for (const LabelledFrame& f : frames) {
+      if (f.visible.count(id)) visible.push_back(truth[f.frame].time_s);
+    }
+    const auto match = label_of_mover.find(id);
+    const auto estimate_of =
+        match == label_of_mover.end() ? folder.objects.end() : folder.objects.find(match->second);
+    if (match != label_of_mover.end()) object.label = match->second;
+    object.metrics = EvaluateObject(
+        trajectory, estimate_of == folder.objects.end() ? Trajectory{} : estimate_of->second,
+        visible, e.robot.distance_m, options.match);
+    e.objects.push_back(object);
+  }
   return e;
-}
-
-std::string Evaluation::Table() const {
-  char header[512];
-  std::snprintf(header, sizeof(header), "%s: robot path %.2f m, coverage %.1f %%\n",
-                scenario.empty() ? dataset.c_str() : scenario.c_str(), robot.distance_m,
-                100 * robot.coverage);
-  std::string table = header;
-  table += "  Objects          Robot\n";
-  table += "  Position [m]     " + Cell(robot.failed, robot.rmse_position_m, "%.4f") + "\n";
-  table += "  Rotation [deg]   " + Cell(robot.failed, robot.rmse_rotation_deg, "%.4f") + "\n";
-  char extra[256];
-  std::snprintf(extra, sizeof(extra),
-                "  (robot: ATE SE(3) %.4f m, RPE %.4f m / %.4f deg per frame, drift %.2f %%)\n",
-                robot.ate_se3_m, robot.rpe_position_m, robot.rpe_rotation_deg, robot.drift_percent);
-  return table + extra;
-}
-
-std::string Evaluation::Json() const {
-  nlohmann::json j;
-  j["dataset"] = dataset;
-  j["estimate"] = estimate;
-  j["scenario"] = scenario;
-  nlohmann::json& r = j["robot"];
-  r["rmse_position_m"] = robot.rmse_position_m;
-  r["rmse_rotation_deg"] = robot.rmse_rotation_deg;
-  r["ate_se3_m"] = robot.ate_se3_m;
-  r["rpe_position_m"] = robot.rpe_position_m;
-  r["rpe_rotation_deg"] = robot.rpe_rotation_deg;
-  r["drift_percent"] = robot.drift_percent;
-  r["coverage"] = robot.coverage;
-  r["failed"] = robot.failed;
-  r["distance_m"] = robot.distance_m;
-  r["matched"] = robot.matched;
-  return j.dump(2) + "\n";
 }
 
 }  // namespace mmvo

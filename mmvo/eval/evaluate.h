@@ -1,12 +1,17 @@
 // `mmvo eval DATASET ESTIMATE`: reads the ground truth of a dataset folder (DESIGN.md section 5)
-// and an estimate folder (section 6) and computes the metrics of section 7. This first version
-// evaluates the robot (gt/cam0.tum against cam0.tum); objects and segmentation follow (issue 3).
+// and an estimate folder (section 6) and computes the metrics of section 7 (docs/metrics.md):
+// the robot (gt/cam0.tum against cam0.tum), the segmentation (labels/ against gt/instance_0/),
+// and every object whose label the segmentation matched to a ground-truth mover
+// (objects/<label>.tum against gt/objects/<id>.tum).
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "mmvo/eval/object_metrics.h"
 #include "mmvo/eval/robot_metrics.h"
+#include "mmvo/eval/segmentation_metrics.h"
 
 namespace mmvo {
 
@@ -15,17 +20,26 @@ struct EvaluationOptions {
   std::string Check() const { return match.Check(); }
 };
 
+struct ObjectEvaluation {
+  int gt_id = 0;
+  int label = -1;  // -1 = no label matched (a missed mover)
+  ObjectMetrics metrics;
+};
+
 struct Evaluation {
   std::string dataset;   // folder evaluated
   std::string estimate;  // estimate folder
   std::string scenario;  // scenario name from the dataset's meta.json, if present
   TrajectoryMetrics robot;
+  std::vector<ObjectEvaluation> objects;  // one per ground-truth mover, by id
+  SegmentationMetrics segmentation;
+  int frames = 0;              // frames of the dataset
+  int frames_with_labels = 0;  // frames with a labels/%06d.txt
 
-  // Table I layout: rows position [m] / rotation [deg], one column per object ("FAILED" when
-  // the run failed).
+  // Table I layout: rows position [m] / rotation [deg], a column for the robot and one per
+  // mover ("FAILED" where the run failed), then the segmentation line.
   std::string Table() const;
-  // The machine summary: robot.{rmse_position_m, rmse_rotation_deg, ate_se3_m, rpe_position_m,
-  // rpe_rotation_deg, drift_percent, coverage, failed, distance_m, matched}.
+  // The machine summary (keys in docs/metrics.md).
   std::string Json() const;
 };
 

@@ -126,19 +126,19 @@ void CommandTable::AddEval(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "eval",
       "Compare an estimate folder with a dataset's ground truth and print a Table-I style\n"
-      "result (robot position and rotation RMSE after aligning the first pose, plus ATE,\n"
-      "RPE and drift). Objects and segmentation are not evaluated yet.");
+      "result: robot (RMSE after aligning the first pose, ATE, RPE, drift), every mover\n"
+      "(matched to a label by Hungarian assignment) and the segmentation. See docs/metrics.md.");
   EvalFlags& f = flags_->eval;
   cmd->add_option("dataset", f.dataset, "dataset folder written by mmvo simulate (reads gt/)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("estimate", f.estimate, "estimate folder (reads cam0.tum)")
+  cmd->add_option("estimate", f.estimate,
+                  "estimate folder (reads cam0.tum, objects/<label>.tum, labels/%06d.txt)")
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--json", f.json,
-                  "also write the figures to this JSON file: robot.{rmse_position_m,\n"
-                  "rmse_rotation_deg, ate_se3_m, rpe_position_m, rpe_rotation_deg,\n"
-                  "drift_percent, coverage, failed, distance_m, matched}");
+                  "also write the figures to this JSON file: robot.{...}, objects[].{...},\n"
+                  "segmentation.{...} (every key is listed in docs/metrics.md)");
   runners_.emplace_back(cmd, [&f] { return RunEval(f); });
 }
 

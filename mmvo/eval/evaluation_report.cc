@@ -1,0 +1,101 @@
+// Evaluation::Table and Evaluation::Json: the human and machine summaries.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "mmvo/eval/evaluate.h"
+
+namespace mmvo {
+namespace {
+
+std::string Cell(bool failed, double value) {
+  if (failed) return "FAILED";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.4f", value);
+  return buffer;
+}
+
+std::string Row(const char* name, const std::vector<std::string>& cells) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "  %-16s", name);
+  std::string row = buffer;
+  for (const std::string& c : cells) {
+    std::snprintf(buffer, sizeof(buffer), "%-12s", c.c_str());
+    row += buffer;
+  }
+  return row + "\n";
+}
+
+}  // namespace
+
+std::string Evaluation::Table() const {
+  char line[512];
+  std::snprintf(line, sizeof(line), "%s: robot path %.2f m, robot coverage %.1f %%\n",
+                scenario.empty() ? dataset.c_str() : scenario.c_str(), robot.distance_m,
+                100 * robot.coverage);
+  std::string table = line;
+  std::vector<std::string> names = {"Robot"},
+                           position = {Cell(robot.failed, robot.rmse_position_m)},
+                           rotation = {Cell(robot.failed, robot.rmse_rotation_deg)};
+  for (const ObjectEvaluation& o : objects) {
+    names.push_back("Object_" + std::to_string(o.gt_id));
+    const bool failed = o.metrics.failed;
+    position.push_back(o.label < 0 ? "MISSED" : Cell(failed, o.metrics.rmse_position_m));
+    rotation.push_back(o.label < 0 ? "MISSED" : Cell(failed, o.metrics.rmse_rotation_deg));
+  }
+  table += Row("Objects", names) + Row("Position [m]", position) + Row("Rotation [deg]", rotation);
+  std::snprintf(line, sizeof(line),
+                "  robot: ATE SE(3) %.4f m, RPE %.4f m / %.4f deg per frame, drift %.2f %%\n"
+                "  segmentation: %.2f %% misclassified of %d features in %d labelled frames, "
+                "%d ID switches, %d false, %d missed objects\n",
+                robot.ate_se3_m, robot.rpe_position_m, robot.rpe_rotation_deg, robot.drift_percent,
+                100 * segmentation.misclassification, segmentation.features, frames_with_labels,
+                segmentation.id_switches, segmentation.false_objects, segmentation.missed_objects);
+  return table + line;
+}
+
+std::string Evaluation::Json() const {
+  nlohmann::json j;
+  j["dataset"] = dataset;
+  j["estimate"] = estimate;
+  j["scenario"] = scenario;
+  j["frames"] = frames;
+  j["frames_with_labels"] = frames_with_labels;
+  nlohmann::json& r = j["robot"];
+  r["rmse_position_m"] = robot.rmse_position_m;
+  r["rmse_rotation_deg"] = robot.rmse_rotation_deg;
+  r["ate_se3_m"] = robot.ate_se3_m;
+  r["rpe_position_m"] = robot.rpe_position_m;
+  r["rpe_rotation_deg"] = robot.rpe_rotation_deg;
+  r["drift_percent"] = robot.drift_percent;
+  r["coverage"] = robot.coverage;
+  r["failed"] = robot.failed;
+  r["distance_m"] = robot.distance_m;
+  r["matched"] = robot.matched;
+  j["objects"] = nlohmann::json::array();
+  for (const ObjectEvaluation& o : objects) {
+    nlohmann::json object;
+    object["gt_id"] = o.gt_id;
+    object["label"] = o.label;
+    object["rmse_position_m"] = o.metrics.rmse_position_m;
+    object["rmse_rotation_deg"] = o.metrics.rmse_rotation_deg;
+    object["motion_error_position_m"] = o.metrics.motion_error_position_m;
+    object["motion_error_rotation_deg"] = o.metrics.motion_error_rotation_deg;
+    object["coverage"] = o.metrics.coverage;
+    object["failed"] = o.metrics.failed;
+    j["objects"].push_back(object);
+  }
+  nlohmann::json& s = j["segmentation"];
+  s["misclassification"] = segmentation.misclassification;
+  s["id_switches"] = segmentation.id_switches;
+  s["false_objects"] = segmentation.false_objects;
+  s["missed_objects"] = segmentation.missed_objects;
+  s["features"] = segmentation.features;
+  nlohmann::json& detect = s["frames_to_detect"];
+  detect = nlohmann::json::object();
+  for (const auto& [id, frames_to] : segmentation.frames_to_detect) {
+    detect[std::to_string(id)] = frames_to;
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace mmvo
