@@ -19,4 +19,16 @@ add_test(NAME bench_render
   COMMAND mmvo bench render ${PROJECT_SOURCE_DIR}/scenarios/paper/seq3_l_shaped_one_box.yaml
           --frames 30 --first-frame 300 --json ${CMAKE_BINARY_DIR}/bench_render.json)
 set_tests_properties(bench_render PROPERTIES LABELS bench TIMEOUT 900)
-mmvo_test(eval_end_to_end_test SOURCES eval_end_to_end_test.cc DEPS mmvo_eval sim_dataset sim_testing)
+mmvo_library(eval_testing SOURCES synthetic_estimate.cc DEPS mmvo_io)
+add_executable(make_synthetic_estimate make_synthetic_estimate.cc)
+target_link_libraries(make_synthetic_estimate PRIVATE eval_testing)
+mmvo_test(eval_end_to_end_test SOURCES eval_end_to_end_test.cc
+  DEPS mmvo_eval eval_testing sim_dataset sim_testing)
+# report: the HTML report of mmvo eval renders in headless Chromium (tools/setup.sh --browser).
+add_test(NAME eval_report_chromium
+  COMMAND ${CMAKE_COMMAND} -DMMVO=$<TARGET_FILE:mmvo>
+          -DMAKE_ESTIMATE=$<TARGET_FILE:make_synthetic_estimate>
+          -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/paper/seq3_l_shaped_one_box.yaml
+          -DWORK=${CMAKE_BINARY_DIR}/report_test
+          -P ${PROJECT_SOURCE_DIR}/tests/report_chromium.cmake)
+set_tests_properties(eval_report_chromium PROPERTIES LABELS report TIMEOUT 600)

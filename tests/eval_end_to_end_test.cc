@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "mmvo/eval/evaluate.h"
-#include "mmvo/io/estimate_folder.h"
-#include "mmvo/io/image.h"
+#include "mmvo/eval/report.h"
 #include "sim/dataset/simulate.h"
 #include "sim/testing/test_scenarios.h"
+#include "tests/synthetic_estimate.h"
 
 namespace {
 
@@ -32,34 +34,11 @@ fs::path SimulatedDataset() {
   return out;
 }
 
-// The estimate: robot 0.1 m off after the first frame; the box found as label 9 with its own
-// body axes; labels from the true instances on an 8-pixel grid, every 20th one wrong.
+// The estimate: robot 0.1 m off after the first frame; the box (mover 4) as label 12 with its
+// own body axes; labels from the true instances on an 8-pixel grid, every 20th one wrong.
 fs::path MadeEstimate(const fs::path& dataset) {
   const fs::path est = fs::temp_directory_path() / "mmvo_eval_e2e_estimate";
-  fs::remove_all(est);
-  fs::create_directories(est / "labels");
-  fs::create_directories(est / "objects");
-  mmvo::Trajectory cam = mmvo::ReadTum(dataset / "gt" / "cam0.tum");
-  for (size_t i = 1; i < cam.size(); ++i) cam[i].pose.translation() += Vec3(0.1, 0, 0);
-  mmvo::WriteTum(est / "cam0.tum", cam);
-  mmvo::Trajectory box = mmvo::ReadTum(dataset / "gt" / "objects" / "4.tum");
-  const Pose3 body = mmvo::MakePose(mmvo::AxisAngle(Vec3(1, 1, 0), 0.9), Vec3::Zero());
-  for (auto& p : box) p.pose = p.pose * body;
-  mmvo::WriteTum(est / "objects" / "9.tum", box);
-  for (int f = 0; f < kFrames; ++f) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "%06d.png", f);
-    const mmvo::Image16 instance = mmvo::ReadPng16(dataset / "gt" / "instance_0" / name);
-    std::vector<mmvo::LabelledFeature> features;
-    for (int y = 4; y < instance.height; y += 8) {
-      for (int x = 4; x < instance.width; x += 8) {
-        const int label = instance.at(x, y) == 4 ? 9 : 0;
-        const bool wrong = features.size() % 20 == 0;
-        features.push_back({x + 0.5, y + 0.5, wrong ? 9 - label : label});
-      }
-    }
-    mmvo::WriteLabels(mmvo::LabelPath(est, f), features);
-  }
+  mmvo::testing::WriteSyntheticEstimate(dataset, est);
   return est;
 }
 
@@ -70,7 +49,7 @@ TEST(EvalEndToEnd, KnownPerturbationsComeBack) {
   EXPECT_NEAR(e.robot.rmse_rotation_deg, 0, 1e-4);
   ASSERT_EQ(e.objects.size(), 1u);
   EXPECT_EQ(e.objects[0].gt_id, 4);
-  EXPECT_EQ(e.objects[0].label, 9);
+  EXPECT_EQ(e.objects[0].label, 12);
   EXPECT_NEAR(e.objects[0].metrics.rmse_position_m, 0, 1e-6);
   EXPECT_NEAR(e.objects[0].metrics.rmse_rotation_deg, 0, 1e-3);
   EXPECT_NEAR(e.objects[0].metrics.motion_error_rotation_deg, 0, 1e-3);
@@ -81,6 +60,21 @@ TEST(EvalEndToEnd, KnownPerturbationsComeBack) {
   EXPECT_EQ(e.segmentation.id_switches, 0);
   EXPECT_EQ(e.frames_with_labels, kFrames);
   EXPECT_NE(e.Table().find("Object_4"), std::string::npos) << e.Table();
+
+  const fs::path report = fs::temp_directory_path() / "mmvo_eval_e2e_report";
+  fs::remove_all(report);
+  mmvo::WriteReport(e, dataset, MadeEstimate(dataset), report);
+  std::ifstream in(report / "index.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  const std::string page = html.str();
+  EXPECT_NE(page.find("<h2>Top-down view</h2><svg"), std::string::npos);
+  EXPECT_NE(page.find("object 4, ground truth"), std::string::npos);
+  EXPECT_NE(page.find("label 12, estimate"), std::string::npos);
+  EXPECT_NE(page.find("data:image/png;base64,iVBORw0KGgo"), std::string::npos)  // PNG magic
+      << "left images are embedded";
+  EXPECT_NE(page.find("Object_4"), std::string::npos);
+  EXPECT_EQ(page.find("<script"), std::string::npos) << "self-contained, no scripts";
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package mmvo needs to build, test and run. Idempotent: packages already
 # present are skipped, so a second run costs one dpkg query. Needs root (CI and dev machines are).
+# --browser also installs Chromium, which only the `report` ctest label needs (it renders the
+# HTML report of `mmvo eval` headless).
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libopencv-dev
   libbullet-dev libosmesa6-dev libceres-dev libnanoflann-dev libspdlog-dev libfmt-dev libpolyclipping-dev
 )
+
+if [ "${1:-}" = "--browser" ]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

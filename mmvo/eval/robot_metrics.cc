@@ -76,6 +76,22 @@ std::vector<std::pair<size_t, size_t>> MatchByTime(const Trajectory& truth,
   return pairs;
 }
 
+ErrorSeries PositionErrorSeries(const Trajectory& truth, const Trajectory& estimate,
+                                bool align_origin, const MatchOptions& options) {
+  ErrorSeries series;
+  const auto pairs = MatchByTime(truth, estimate, options);
+  if (pairs.empty()) return series;
+  const Pose3 align =
+      align_origin ? Pose3(truth[pairs[0].first].pose * estimate[pairs[0].second].pose.inverse())
+                   : Pose3::Identity();
+  for (const auto& [i, j] : pairs) {
+    series.time_s.push_back(truth[i].time_s);
+    series.error_m.push_back(
+        (truth[i].pose.translation() - (align * estimate[j].pose).translation()).norm());
+  }
+  return series;
+}
+
 TrajectoryMetrics EvaluateTrajectory(const Trajectory& truth, const Trajectory& estimate,
                                      const MatchOptions& options) {
   TrajectoryMetrics m;

@@ -35,6 +35,15 @@ struct TrajectoryMetrics {
   bool failed = false;           // coverage < 0.9 or rmse_position_m > 5 % of distance_m
 };
 
+// Position error over time of the matched poses: origin-aligned (align_origin, the robot) or as
+// is (objects). For plots.
+struct ErrorSeries {
+  std::vector<double> time_s;
+  std::vector<double> error_m;
+};
+ErrorSeries PositionErrorSeries(const Trajectory& truth, const Trajectory& estimate,
+                                bool align_origin, const MatchOptions& options = {});
+
 // world_from_X trajectories; an estimate with no match gives coverage 0 and failed = true.
 TrajectoryMetrics EvaluateTrajectory(const Trajectory& truth, const Trajectory& estimate,
                                      const MatchOptions& options = {});

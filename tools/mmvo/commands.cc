@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "mmvo/eval/evaluate.h"
+#include "mmvo/eval/report.h"
 #include "sim/dataset/render_bench.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -36,6 +37,7 @@ struct EvalFlags {
   std::string dataset;
   std::string estimate;
   std::string json;
+  std::string report;
 };
 
 }  // namespace
@@ -80,6 +82,10 @@ int RunEval(const EvalFlags& f) {
   const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate);
   std::printf("%s", evaluation.Table().c_str());
   if (!f.json.empty()) WriteFileOrThrow(f.json, evaluation.Json());
+  if (!f.report.empty()) {
+    mmvo::WriteReport(evaluation, f.dataset, f.estimate, f.report);
+    std::printf("report: %s/index.html\n", f.report.c_str());
+  }
   return 0;
 }
 
@@ -139,6 +145,9 @@ void CommandTable::AddEval(CLI::App& app) {
   cmd->add_option("--json", f.json,
                   "also write the figures to this JSON file: robot.{...}, objects[].{...},\n"
                   "segmentation.{...} (every key is listed in docs/metrics.md)");
+  cmd->add_option("--report", f.report,
+                  "also write a self-contained HTML page DIR/index.html: the table, a top-down\n"
+                  "plot of ground truth and estimate, error over time, labelled left images");
   runners_.emplace_back(cmd, [&f] { return RunEval(f); });
 }
 

@@ -1,0 +1,177 @@
+#include "mmvo/eval/report.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "mmvo/eval/svg_plot.h"
+#include "mmvo/io/estimate_folder.h"
+
+namespace mmvo {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kColours[] = {"#2ca02c", "#d62728", "#1f77b4", "#ff7f0e",
+                          "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+
+std::string Base64(const std::string& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const uint32_t n =
+        (uint8_t(bytes[i]) << 16) | (uint8_t(bytes[i + 1]) << 8) | uint8_t(bytes[i + 2]);
+    for (int s : {18, 12, 6, 0}) out += kAlphabet[(n >> s) & 63];
+  }
+  if (i < bytes.size()) {
+    uint32_t n = uint8_t(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) n |= uint8_t(bytes[i + 1]) << 8;
+    out += kAlphabet[(n >> 18) & 63];
+    out += kAlphabet[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(n >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void XY(const Trajectory& t, std::vector<double>& x, std::vector<double>& y) {
+  for (const auto& p : t)
+    x.push_back(p.pose.translation().x()), y.push_back(p.pose.translation().y());
+}
+
+std::string TopDown(const fs::path& dataset, const EstimateFolder& estimate, const Evaluation& e) {
+  SvgPlot plot(720, 520, "x [m] (world)", "y [m]");
+  plot.SetEqualAspect(true);
+  std::vector<double> x, y;
+  const Trajectory truth = ReadTum(dataset / "gt" / "cam0.tum");
+  XY(truth, x, y);
+  plot.AddLine(x, y, "#000", false, "robot, ground truth");
+  if (!estimate.cam0.empty() && !truth.empty()) {
+    // Drawn as evaluated: origin-aligned to the first ground-truth pose.
+    const Pose3 align = truth.front().pose * estimate.cam0.front().pose.inverse();
+    x.clear(), y.clear();
+    for (const auto& p : estimate.cam0) {
+      const Vec3 t = (align * p.pose).translation();
+      x.push_back(t.x()), y.push_back(t.y());
+    }
+    plot.AddLine(x, y, "#000", true, "robot, estimate");
+  }
+  for (size_t k = 0; k < e.objects.size(); ++k) {
+    const ObjectEvaluation& o = e.objects[k];
+    const std::string colour = kColours[1 + k % 7];
+    x.clear(), y.clear();
+    XY(ReadTum(dataset / "gt" / "objects" / (std::to_string(o.gt_id) + ".tum")), x, y);
+    plot.AddLine(x, y, colour, false, "object " + std::to_string(o.gt_id) + ", ground truth");
+    const auto it = estimate.objects.find(o.label);
+    if (it == estimate.objects.end()) continue;
+    x.clear(), y.clear();
+    XY(it->second, x, y);
+    plot.AddLine(x, y, colour, true, "label " + std::to_string(o.label) + ", estimate");
+  }
+  return plot.Render();
+}
+
+std::string ErrorPlot(const fs::path& dataset, const EstimateFolder& estimate,
+                      const Evaluation& e) {
+  SvgPlot plot(720, 300, "time [s]", "position error [m]");
+  const ErrorSeries robot =
+      PositionErrorSeries(ReadTum(dataset / "gt" / "cam0.tum"), estimate.cam0, true);
+  plot.AddLine(robot.time_s, robot.error_m, "#000", false, "robot (origin aligned)");
+  for (size_t k = 0; k < e.objects.size(); ++k) {
+    const ObjectEvaluation& o = e.objects[k];
+    const auto it = estimate.objects.find(o.label);
+    if (it == estimate.objects.end()) continue;
+    const ErrorSeries s = PositionErrorSeries(
+        ReadTum(dataset / "gt" / "objects" / (std::to_string(o.gt_id) + ".tum")), it->second,
+        false);
+    plot.AddLine(s.time_s, s.error_m, kColours[1 + k % 7], false,
+                 "object " + std::to_string(o.gt_id));
+  }
+  return plot.Render();
+}
+
+// Colour of a label: green for the label matched to the static scene (or unmatched 0), the
+// colour of its mover in the plots for matched labels, grey for false objects.
+std::string ColourOf(const Evaluation& e, int label) {
+  for (size_t k = 0; k < e.objects.size(); ++k) {
+    if (e.objects[k].label == label) return kColours[1 + k % 7];
+  }
+  const auto it = e.segmentation.instance_of_label.find(label);
+  return label == 0 || (it != e.segmentation.instance_of_label.end() && it->second == 0)
+             ? kColours[0]
+             : "#7f7f7f";
+}
+
+std::string LabelledImage(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
+                          int frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.png", frame);
+  const fs::path image = dataset / "image_0" / name;
+  if (!fs::exists(image) || !fs::exists(LabelPath(estimate, frame))) return "";
+  std::string svg =
+      "<figure><svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 672 376\" width=\"672\">"
+      "<image width=\"672\" height=\"376\" href=\"data:image/png;base64," +
+      Base64(Slurp(image)) + "\"/>";
+  for (const LabelledFeature& f : ReadLabels(LabelPath(estimate, frame))) {
+    char circle[160];
+    std::snprintf(circle, sizeof(circle), "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2\" fill=\"%s\"/>",
+                  f.u, f.v, ColourOf(e, f.label).c_str());
+    svg += circle;
+  }
+  return svg + "</svg><figcaption>frame " + std::to_string(frame) +
+         ": features coloured by label (green = static, as in the plots for objects, grey = "
+         "false objects)</figcaption></figure>";
+}
+
+std::string Page(const Evaluation& e, const std::string& top, const std::string& errors,
+                 const std::string& images) {
+  return "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>mmvo eval: " + e.scenario +
+         "</title><style>body{font-family:sans-serif;margin:24px;max-width:1000px}"
+         "pre{background:#f6f6f6;padding:12px}figure{display:inline-block;margin:8px}"
+         "</style></head><body><h1>mmvo eval: " +
+         (e.scenario.empty() ? e.dataset : e.scenario) + "</h1><p>dataset <code>" + e.dataset +
+         "</code>, estimate <code>" + e.estimate + "</code></p><h2>Table I</h2><pre>" + e.Table() +
+         "</pre><h2>Top-down view</h2>" + top + "<h2>Position error over time</h2>" + errors +
+         "<h2>Segmentation</h2>" + images + "</body></html>\n";
+}
+
+}  // namespace
+
+std::string ReportOptions::Check() const {
+  return image_count >= 0 ? "" : "image_count must be >= 0";
+}
+
+void WriteReport(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
+                 const fs::path& directory, const ReportOptions& options) {
+  if (const std::string error = options.Check(); !error.empty()) {
+    throw std::invalid_argument("report options: " + error);
+  }
+  const EstimateFolder folder = ReadEstimateFolder(estimate);
+  std::string images;
+  for (int k = 0; k < options.image_count && e.frames > 0; ++k) {
+    const int frame = options.image_count > 1 ? k * (e.frames - 1) / (options.image_count - 1) : 0;
+    images += LabelledImage(e, dataset, estimate, frame);
+  }
+  const std::string html =
+      Page(e, TopDown(dataset, folder, e), ErrorPlot(dataset, folder, e), images);
+  fs::create_directories(directory);
+  const fs::path partial = directory / ".index.html.partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    out << html;
+    out.flush();
+    if (!out) throw std::runtime_error(partial.string() + ": write failed");
+  }
+  fs::rename(partial, directory / "index.html");
+}
+
+}  // namespace mmvo

@@ -1,0 +1,35 @@
+// Minimal SVG line plots for the evaluation report: data coordinates mapped into a box, polylines,
+// a metre grid with labelled ticks. Equal axis scales on request (top-down views).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mmvo {
+
+class SvgPlot {
+ public:
+  SvgPlot(int width, int height, std::string x_label, std::string y_label);
+  // Grows the data range to include the points (call for every series before drawing).
+  void Extend(const std::vector<double>& x, const std::vector<double>& y);
+  void SetEqualAspect(bool equal) { equal_aspect_ = equal; }
+  void AddLine(const std::vector<double>& x, const std::vector<double>& y,
+               const std::string& colour, bool dashed, const std::string& legend);
+  std::string Render() const;
+
+ private:
+  struct Line {
+    std::vector<double> x, y;
+    std::string colour, legend;
+    bool dashed;
+  };
+  void Limits(double& x0, double& x1, double& y0, double& y1) const;
+
+  int width_, height_;
+  std::string x_label_, y_label_;
+  bool equal_aspect_ = false;
+  double x_min_ = 1e300, x_max_ = -1e300, y_min_ = 1e300, y_max_ = -1e300;
+  std::vector<Line> lines_;
+};
+
+}  // namespace mmvo
