@@ -85,6 +85,26 @@ TEST(Cli, EvalOfAMalformedEstimateExitsWithStatus2NamingFileAndLine) {
   EXPECT_NE(r.output.find("cam0.tum:2"), std::string::npos) << r.output;
 }
 
+TEST(Cli, EvalTableOfSeveralRuns) {
+  const fs::path root = fs::temp_directory_path() / "mmvo_cli_table";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::ofstream(root / "a.json") << R"({"scenario": "seq_a", "robot": {"rmse_position_m": 0.05,
+      "rmse_rotation_deg": 0.4, "failed": false, "distance_m": 31},
+      "objects": [{"gt_id": 1, "label": 3, "rmse_position_m": 0.07, "rmse_rotation_deg": 1.5,
+                   "failed": false}]})";
+  std::ofstream(root / "b.json") << R"({"scenario": "seq_b", "robot": {"failed": true}})";
+  const Result r =
+      RunMmvo("eval --table " + (root / "a.json").string() + " " + (root / "b.json").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const char* text : {"seq_a (31 m)", "0.0500", "Object_1", "0.0700", "seq_b", "FAILED"}) {
+    EXPECT_NE(r.output.find(text), std::string::npos) << text << " in\n" << r.output;
+  }
+  std::ofstream(root / "c.json") << "{}";
+  EXPECT_EQ(RunMmvo("eval --table " + (root / "c.json").string()).status, 2);
+  EXPECT_EQ(RunMmvo("eval").status, 2) << "neither folders nor --table";
+}
+
 TEST(Cli, BadFlagsExitWithStatus2) {
   EXPECT_EQ(RunMmvo("simulate").status, 2);
   EXPECT_EQ(RunMmvo("simulate no_such_file.yaml -o /tmp/x").status, 2);

@@ -43,6 +43,10 @@ struct Evaluation {
   std::string Json() const;
 };
 
+// One Table-I style table for several runs: each path is a JSON file written by --json or a
+// report folder (its eval.json). Throws InputError naming a missing or malformed file.
+std::string CombinedTable(const std::vector<std::filesystem::path>& runs);
+
 // Throws InputError naming the missing or malformed file (file and line).
 Evaluation Evaluate(const std::filesystem::path& dataset, const std::filesystem::path& estimate,
                     const EvaluationOptions& options = {});

@@ -1,8 +1,10 @@
 // Evaluation::Table and Evaluation::Json: the human and machine summaries.
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "mmvo/eval/evaluate.h"
+#include "mmvo/io/input_error.h"
 
 namespace mmvo {
 namespace {
@@ -25,7 +27,46 @@ std::string Row(const char* name, const std::vector<std::string>& cells) {
   return row + "\n";
 }
 
+nlohmann::json ReadRun(const std::filesystem::path& run) {
+  const std::filesystem::path file = std::filesystem::is_directory(run) ? run / "eval.json" : run;
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open (a --json file or a --report folder)");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("robot")) {
+    throw InputError(file.string() + ": not an mmvo eval JSON (no 'robot' key)");
+  }
+  return j;
+}
+
+std::string JsonCell(const nlohmann::json& m, const char* key) {
+  return Cell(m.value("failed", false), m.value(key, 0.0));
+}
+
 }  // namespace
+
+std::string CombinedTable(const std::vector<std::filesystem::path>& runs) {
+  std::string table;
+  for (const auto& run : runs) {
+    const nlohmann::json j = ReadRun(run);
+    const nlohmann::json& robot = j["robot"];
+    char line[512];
+    std::snprintf(line, sizeof(line), "%s (%.0f m)\n", j.value("scenario", run.string()).c_str(),
+                  robot.value("distance_m", 0.0));
+    table += line;
+    std::vector<std::string> names = {"Robot"};
+    std::vector<std::string> position = {JsonCell(robot, "rmse_position_m")};
+    std::vector<std::string> rotation = {JsonCell(robot, "rmse_rotation_deg")};
+    for (const auto& o : j.value("objects", nlohmann::json::array())) {
+      names.push_back("Object_" + std::to_string(o.value("gt_id", 0)));
+      const bool missed = o.value("label", -1) < 0;
+      position.push_back(missed ? "MISSED" : JsonCell(o, "rmse_position_m"));
+      rotation.push_back(missed ? "MISSED" : JsonCell(o, "rmse_rotation_deg"));
+    }
+    table +=
+        Row("Objects", names) + Row("Position [m]", position) + Row("Rotation [deg]", rotation);
+  }
+  return table;
+}
 
 std::string Evaluation::Table() const {
   char line[512];

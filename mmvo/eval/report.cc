@@ -172,6 +172,14 @@ void WriteReport(const Evaluation& e, const fs::path& dataset, const fs::path& e
     if (!out) throw std::runtime_error(partial.string() + ": write failed");
   }
   fs::rename(partial, directory / "index.html");
+  // The figures beside the page, for `mmvo eval --table DIR...`.
+  {
+    std::ofstream out(directory / ".eval.json.partial");
+    out << e.Json();
+    out.flush();
+    if (!out) throw std::runtime_error((directory / "eval.json").string() + ": write failed");
+  }
+  fs::rename(directory / ".eval.json.partial", directory / "eval.json");
 }
 
 }  // namespace mmvo

@@ -15,7 +15,8 @@ struct ReportOptions {
   std::string Check() const;
 };
 
-// Writes DIR/index.html (atomically: nothing under that name if writing fails).
+// Writes DIR/index.html and DIR/eval.json (each atomically: nothing under those names if
+// writing fails).
 void WriteReport(const Evaluation& evaluation, const std::filesystem::path& dataset,
                  const std::filesystem::path& estimate, const std::filesystem::path& directory,
                  const ReportOptions& options = {});

@@ -107,4 +107,85 @@ void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig) {
   Finish(out, path);
 }
 
+namespace {
+
+[[noreturn]] void BadLine(const std::filesystem::path& path, int number, const std::string& what) {
+  throw InputError(path.string() + ":" + std::to_string(number) + ": " + what);
+}
+
+std::ifstream OpenForReading(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open for reading");
+  return in;
+}
+
+// Reads exactly n numbers from a line; false if there are fewer or more.
+bool ReadNumbers(std::istringstream& fields, double* values, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!(fields >> values[i])) return false;
+  }
+  std::string extra;
+  return !(fields >> extra);
+}
+
+}  // namespace
+
+std::vector<Pose3> ReadKittiPoses(const std::filesystem::path& path) {
+  std::ifstream in = OpenForReading(path);
+  std::vector<Pose3> poses;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    double v[12];
+    if (!ReadNumbers(fields, v, 12)) BadLine(path, number, "expected 12 numbers (3x4 row-major)");
+    Mat3 r;
+    r << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
+    if ((r * r.transpose() - Mat3::Identity()).norm() > 1e-4 || r.determinant() < 0) {
+      BadLine(path, number, "the 3x3 part is not a rotation");
+    }
+    poses.push_back(MakePose(r, Vec3(v[3], v[7], v[11])));
+  }
+  return poses;
+}
+
+std::vector<double> ReadTimes(const std::filesystem::path& path) {
+  std::ifstream in = OpenForReading(path);
+  std::vector<double> times;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    double t;
+    if (!ReadNumbers(fields, &t, 1)) BadLine(path, number, "expected one time in seconds");
+    if (!times.empty() && t < times.back()) BadLine(path, number, "time goes backwards");
+    times.push_back(t);
+  }
+  return times;
+}
+
+StereoRig ReadKittiCalib(const std::filesystem::path& path, int image_width, int image_height) {
+  std::ifstream in = OpenForReading(path);
+  double p[2][12];
+  bool found[2] = {false, false};
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string name;
+    if (!(fields >> name) || (name != "P0:" && name != "P1:")) continue;  // P2, P3, Tr: unused
+    const int k = name == "P0:" ? 0 : 1;
+    if (!ReadNumbers(fields, p[k], 12))
+      BadLine(path, number, "expected " + name + " and 12 numbers");
+    found[k] = true;
+  }
+  if (!found[0] || !found[1]) throw InputError(path.string() + ": needs both P0: and P1:");
+  if (std::abs(p[0][0] - p[1][0]) > 1e-6 || std::abs(p[0][2] - p[1][2]) > 1e-6 || !(p[0][0] > 0)) {
+    throw InputError(path.string() + ": P0 and P1 are not a rectified pair (fx, cx differ)");
+  }
+  StereoRig rig;
+  rig.left = PinholeCamera{image_width, image_height, p[0][0], p[0][5], p[0][2], p[0][6]};
+  rig.baseline_m = -p[1][3] / p[1][0];
+  return rig;
+}
+
 }  // namespace mmvo

@@ -26,4 +26,12 @@ void WriteTimes(const std::filesystem::path& path, const std::vector<double>& ti
 // KITTI calib.txt: P0 (left) and P1 (right) 3x4 with P1[0][3] = -fx * baseline.
 void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig);
 
+// Readers of the same files; each throws InputError naming the file and line for a line of the
+// wrong shape (KITTI poses: 12 numbers with an orthonormal rotation; times: one number, not
+// decreasing; calib: `P0:` and `P1:` rows of 12 numbers, rectified: same intrinsics).
+std::vector<Pose3> ReadKittiPoses(const std::filesystem::path& path);
+std::vector<double> ReadTimes(const std::filesystem::path& path);
+// image_width/height are not in calib.txt; the rig gets them from the caller.
+StereoRig ReadKittiCalib(const std::filesystem::path& path, int image_width, int image_height);
+
 }  // namespace mmvo

@@ -66,5 +66,47 @@ TEST(Kitti, CalibHasNegativeFxBaseline) {
   EXPECT_NEAR(p[3], -rig.left.fx * rig.baseline_m, 1e-9);
 }
 
+TEST(Kitti, PosesTimesAndCalibRoundTrip) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::vector<Pose3> poses = {PlanarPose(0, 0, 0, 0), PlanarPose(1, 2, 0.3, 0.5)};
+  WriteKittiPoses(dir / "mmvo_poses.txt", poses);
+  const std::vector<Pose3> back = ReadKittiPoses(dir / "mmvo_poses.txt");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_TRUE(back[1].isApprox(poses[1], 1e-8));
+  WriteTimes(dir / "mmvo_times.txt", {0.0, 1.0 / 30, 2.0 / 30});
+  EXPECT_NEAR(ReadTimes(dir / "mmvo_times.txt")[2], 2.0 / 30, 1e-6);
+  StereoRig rig;
+  rig.baseline_m = 0.12;
+  WriteKittiCalib(dir / "mmvo_calib.txt", rig);
+  const StereoRig read = ReadKittiCalib(dir / "mmvo_calib.txt", 672, 376);
+  EXPECT_NEAR(read.baseline_m, 0.12, 1e-9);
+  EXPECT_NEAR(read.left.fx, rig.left.fx, 1e-9);
+  EXPECT_NEAR(read.left.cy, rig.left.cy, 1e-9);
+}
+
+TEST(Kitti, MalformedFilesNameFileAndLine) {
+  const fs::path dir = fs::temp_directory_path();
+  std::ofstream(dir / "mmvo_bad_poses.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n1 2 3\n";
+  std::ofstream(dir / "mmvo_bad_times.txt") << "0.0\n0.5\n0.2\n";
+  std::ofstream(dir / "mmvo_bad_calib.txt") << "P0: 1 2 3\n";
+  auto message = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(
+      message([&] { ReadKittiPoses(dir / "mmvo_bad_poses.txt"); }).find("mmvo_bad_poses.txt:2"),
+      std::string::npos);
+  EXPECT_NE(message([&] { ReadTimes(dir / "mmvo_bad_times.txt"); }).find("mmvo_bad_times.txt:3"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              ReadKittiCalib(dir / "mmvo_bad_calib.txt", 1, 1);
+            }).find("mmvo_bad_calib.txt:1"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace mmvo

@@ -38,6 +38,7 @@ struct EvalFlags {
   std::string estimate;
   std::string json;
   std::string report;
+  std::vector<std::string> table;
 };
 
 }  // namespace
@@ -79,6 +80,14 @@ int RunSimulate(const SimulateFlags& f) {
 }
 
 int RunEval(const EvalFlags& f) {
+  if (!f.table.empty()) {
+    std::vector<std::filesystem::path> runs(f.table.begin(), f.table.end());
+    std::printf("%s", mmvo::CombinedTable(runs).c_str());
+    return 0;
+  }
+  if (f.dataset.empty() || f.estimate.empty()) {
+    throw std::invalid_argument("mmvo eval needs DATASET and ESTIMATE (or --table RUN...)");
+  }
   const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate);
   std::printf("%s", evaluation.Table().c_str());
   if (!f.json.empty()) WriteFileOrThrow(f.json, evaluation.Json());
@@ -136,12 +145,14 @@ void CommandTable::AddEval(CLI::App& app) {
       "(matched to a label by Hungarian assignment) and the segmentation. See docs/metrics.md.");
   EvalFlags& f = flags_->eval;
   cmd->add_option("dataset", f.dataset, "dataset folder written by mmvo simulate (reads gt/)")
-      ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("estimate", f.estimate,
                   "estimate folder (reads cam0.tum, objects/<label>.tum, labels/%06d.txt)")
-      ->required()
       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--table", f.table,
+                  "instead: print one Table-I style table for several runs, each a --json file\n"
+                  "or a --report folder")
+      ->check(CLI::ExistingPath);
   cmd->add_option("--json", f.json,
                   "also write the figures to this JSON file: robot.{...}, objects[].{...},\n"
                   "segmentation.{...} (every key is listed in docs/metrics.md)");
