@@ -1,12 +1,17 @@
 #include "mmvo/eval/report.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "mmvo/eval/svg_plot.h"
 #include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/image.h"
+#include "mmvo/io/input_error.h"
 
 namespace mmvo {
 namespace {
@@ -48,9 +53,45 @@ void XY(const Trajectory& t, std::vector<double>& x, std::vector<double>& y) {
     x.push_back(p.pose.translation().x()), y.push_back(p.pose.translation().y());
 }
 
+// The dataset's occupancy map (map/map.pgm + map.yaml, ROS map_server) as a PNG data URI and
+// its world rectangle; false when the dataset has none.
+bool MapBackground(const fs::path& dataset, std::string& uri, double rect[4]) {
+  std::ifstream yaml(dataset / "map" / "map.yaml");
+  std::ifstream pgm(dataset / "map" / "map.pgm", std::ios::binary);
+  if (!yaml || !pgm) return false;
+  double resolution = 0, ox = 0, oy = 0;
+  std::string line;
+  while (std::getline(yaml, line)) {
+    if (line.rfind("resolution:", 0) == 0) resolution = std::atof(line.c_str() + 11);
+    if (line.rfind("origin:", 0) == 0) std::sscanf(line.c_str(), "origin: [%lf, %lf", &ox, &oy);
+  }
+  std::string magic;
+  int width = 0, height = 0, max_value = 0;
+  pgm >> magic >> width >> height >> max_value;
+  pgm.get();
+  if (magic != "P5" || width <= 0 || height <= 0 || max_value != 255 || resolution <= 0) {
+    throw InputError((dataset / "map").string() + ": not a map_server map (P5 PGM + yaml)");
+  }
+  Image8 image(width, height);
+  pgm.read(reinterpret_cast<char*>(image.pixels.data()), image.pixels.size());
+  const fs::path png =
+      fs::temp_directory_path() / ("mmvo_map_" + std::to_string(getpid()) + ".png");
+  WritePng(png, image);
+  uri = "data:image/png;base64," + Base64(Slurp(png));
+  fs::remove(png);
+  rect[0] = ox, rect[1] = oy, rect[2] = ox + width * resolution, rect[3] = oy + height * resolution;
+  return true;
+}
+
 std::string TopDown(const fs::path& dataset, const EstimateFolder& estimate, const Evaluation& e) {
   SvgPlot plot(720, 520, "x [m] (world)", "y [m]");
   plot.SetEqualAspect(true);
+  std::string map_uri;
+  double rect[4];
+  if (MapBackground(dataset, map_uri, rect)) {
+    plot.SetBackground(map_uri, rect[0], rect[1], rect[2], rect[3]);
+    plot.Extend({rect[0], rect[2]}, {rect[1], rect[3]});
+  }
   std::vector<double> x, y;
   const Trajectory truth = ReadTum(dataset / "gt" / "cam0.tum");
   XY(truth, x, y);

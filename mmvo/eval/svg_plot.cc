@@ -41,6 +41,11 @@ void SvgPlot::AddLine(const std::vector<double>& x, const std::vector<double>& y
   lines_.push_back({x, y, colour, legend, dashed});
 }
 
+void SvgPlot::SetBackground(std::string data_uri, double x0, double y0, double x1, double y1) {
+  background_ = std::move(data_uri);
+  bg_x0_ = x0, bg_y0_ = y0, bg_x1_ = x1, bg_y1_ = y1;
+}
+
 void SvgPlot::Limits(double& x0, double& x1, double& y0, double& y1) const {
   x0 = x_min_, x1 = x_max_, y0 = y_min_, y1 = y_max_;
   if (x0 > x1) x0 = 0, x1 = 1;
@@ -70,6 +75,17 @@ std::string SvgPlot::Render() const {
       "<rect x=\"%.0f\" y=\"%.0f\" width=\"%.0f\" height=\"%.0f\" fill=\"#fff\" "
       "stroke=\"#888\"/>",
       kMargin, kMargin, w, h);
+  if (!background_.empty()) {
+    svg += Format(
+        "<clipPath id=\"plotbox\"><rect x=\"%.0f\" y=\"%.0f\" width=\"%.0f\" "
+        "height=\"%.0f\"/></clipPath>",
+        kMargin, kMargin, w, h);
+    svg += Format(
+               "<image clip-path=\"url(#plotbox)\" preserveAspectRatio=\"none\" "
+               "x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" ",
+               px(bg_x0_), py(bg_y1_), px(bg_x1_) - px(bg_x0_), py(bg_y0_) - py(bg_y1_)) +
+           "opacity=\"0.6\" href=\"" + background_ + "\"/>";
+  }
   const double sx = TickStep(x1 - x0), sy = TickStep(y1 - y0);
   for (double t = std::ceil(x0 / sx) * sx; t <= x1; t += sx) {
     svg += Format("<line x1=\"%.1f\" y1=\"%.0f\" x2=\"%.1f\" y2=\"%.0f\" stroke=\"#eee\"/>", px(t),

@@ -15,6 +15,8 @@ class SvgPlot {
   void SetEqualAspect(bool equal) { equal_aspect_ = equal; }
   void AddLine(const std::vector<double>& x, const std::vector<double>& y,
                const std::string& colour, bool dashed, const std::string& legend);
+  // An image (data URI) drawn under the grid, covering data rectangle [x0, x1] x [y0, y1].
+  void SetBackground(std::string data_uri, double x0, double y0, double x1, double y1);
   std::string Render() const;
 
  private:
@@ -28,6 +30,8 @@ class SvgPlot {
   int width_, height_;
   std::string x_label_, y_label_;
   bool equal_aspect_ = false;
+  std::string background_;
+  double bg_x0_ = 0, bg_y0_ = 0, bg_x1_ = 0, bg_y1_ = 0;
   double x_min_ = 1e300, x_max_ = -1e300, y_min_ = 1e300, y_max_ = -1e300;
   std::vector<Line> lines_;
 };

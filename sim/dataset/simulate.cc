@@ -11,6 +11,7 @@
 #include "mmvo/io/atomic_dir.h"
 #include "sim/dataset/dataset_writer.h"
 #include "sim/dataset/frame_source.h"
+#include "sim/dataset/occupancy_map.h"
 
 namespace sim {
 
@@ -83,6 +84,7 @@ SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
       if (options.progress) options.progress(i + 1, total);
     }
     trajectories.path_length_m = source.robot().DistanceAt(trajectories.times_s.back());
+    WriteOccupancyMap(dir.staging() / "map", RasteriseFloor(source.world().outline));
     WriteDatasetFiles(dir.staging(), scenario, source.rig(), source.base_from_cam0(), trajectories,
                       options.gt_only);
     dir.Commit();

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "mmvo/io/trajectory.h"
+#include "sim/dataset/frame_source.h"
+#include "sim/dataset/occupancy_map.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "sim/testing/test_scenarios.h"
 
@@ -90,6 +92,24 @@ TEST(Simulate, FailureLeavesNothingUnderTheOutputName) {
   for (const auto& entry : fs::directory_iterator(fs::temp_directory_path())) {
     EXPECT_EQ(entry.path().filename().string().find(".mmvo_failed.partial"), std::string::npos);
   }
+}
+
+TEST(OccupancyMap, FreeInsideOccupiedAtTheWallsUnknownBeyond) {
+  // The 12 m x 2.4 m corridor of MovingScene: walls at y = +-1.2, ends at x = 0 and 12.
+  Scenario s = MovingScene();
+  const OccupancyMap map = RasteriseFloor(FrameSource(s, false).world().outline);
+  EXPECT_NEAR(map.origin_x, -1.0, 1e-9);
+  EXPECT_NEAR(map.origin_y, -2.2, 1e-9);
+  EXPECT_EQ(map.cells.width, 280);  // (12 + 2) / 0.05
+  EXPECT_EQ(map.cells.height, 88);  // (2.4 + 2) / 0.05
+  auto cell = [&](double x, double y) {
+    const int col = int((x - map.origin_x) / map.resolution_m);
+    const int row = map.cells.height - 1 - int((y - map.origin_y) / map.resolution_m);
+    return map.cells.at(col, row);
+  };
+  EXPECT_EQ(cell(6.0, 0.0), 254);  // free
+  EXPECT_EQ(cell(6.0, 1.27), 0);   // just outside the wall at y = 1.2
+  EXPECT_EQ(cell(6.0, 2.0), 205);  // unknown
 }
 
 TEST(Simulate, GtOnlyWritesPosesWithoutImages) {
