@@ -32,3 +32,4 @@ add_test(NAME eval_report_chromium
           -DWORK=${CMAKE_BINARY_DIR}/report_test
           -P ${PROJECT_SOURCE_DIR}/tests/report_chromium.cmake)
 set_tests_properties(eval_report_chromium PROPERTIES LABELS report TIMEOUT 600)
+mmvo_test(stereo_on_rendered_test SOURCES stereo_on_rendered_test.cc DEPS mmvo_frontend sim_dataset)
