@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
 #include "mmvo/io/trajectory.h"
 
@@ -72,9 +73,7 @@ void WriteSyntheticEstimate(const fs::path& dataset, const fs::path& out,
   WriteRobot(dataset, out, o);
   WriteObjects(dataset, out, o);
   for (int f = 0; o.max_frames < 0 || f < o.max_frames; ++f) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "%06d.png", f);
-    const fs::path instance = dataset / "gt" / "instance_0" / name;
+    const fs::path instance = dataset / "gt" / "instance_0" / FrameFileName(f, ".png");
     if (!fs::exists(instance)) break;
     WriteLabelFile(ReadPng16(instance), LabelPath(out, f), o);
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/frame_files.h"
 #include "mmvo/io/input_error.h"
 
 namespace mmvo {
@@ -40,9 +41,7 @@ std::map<int, Trajectory> TruthObjects(const fs::path& dataset) {
 }
 
 fs::path InstancePath(const fs::path& dataset, int frame) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d.png", frame);
-  return dataset / "gt" / "instance_0" / name;
+  return dataset / "gt" / "instance_0" / FrameFileName(frame, ".png");
 }
 
 // Every frame's labelled features with their instances, and the movers' visible frame times.

@@ -2,17 +2,14 @@
 
 #include <cmath>
 
+#include "mmvo/eval/error_stats.h"
+
 namespace mmvo {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-double Rms(const std::vector<double>& values) {
-  if (values.empty()) return 0;
-  double sum = 0;
-  for (double v : values) sum += v * v;
-  return std::sqrt(sum / values.size());
-}
+using eval_internal::AppendError;
+using eval_internal::kRadToDeg;
+using eval_internal::Rms;
 
 // Ground-truth poses at the visible times (nearest in time within the tolerance).
 Trajectory VisibleTruth(const Trajectory& truth, const std::vector<double>& visible_times_s,
@@ -29,9 +26,7 @@ void MotionErrors(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, O
   for (size_t i = 0; i + 1 < gt.size(); ++i) {
     const Pose3 motion_gt = gt[i + 1] * gt[i].inverse();
     const Pose3 motion_est = est[i + 1] * est[i].inverse();
-    const Pose3 error = motion_gt.inverse() * motion_est;
-    position.push_back(error.translation().norm());
-    angle.push_back(RotationAngle(error.linear()) * kRadToDeg);
+    AppendError(motion_gt.inverse() * motion_est, position, angle);
   }
   m.motion_error_position_m = Rms(position);
   m.motion_error_rotation_deg = Rms(angle);
@@ -63,7 +58,7 @@ ObjectMetrics EvaluateObject(const Trajectory& truth, const Trajectory& estimate
   m.rmse_position_m = Rms(position);
   m.rmse_rotation_deg = Rms(angle);
   MotionErrors(gt, est, m);
-  m.failed = m.coverage < 0.9 || m.rmse_position_m > 0.05 * sequence_distance_m;
+  m.failed = eval_internal::Failed(m.coverage, m.rmse_position_m, sequence_distance_m);
   return m;
 }
 

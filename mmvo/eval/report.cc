@@ -10,6 +10,7 @@
 
 #include "mmvo/eval/svg_plot.h"
 #include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
 #include "mmvo/io/input_error.h"
 
@@ -154,9 +155,7 @@ std::string ColourOf(const Evaluation& e, int label) {
 
 std::string LabelledImage(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
                           int frame) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d.png", frame);
-  const fs::path image = dataset / "image_0" / name;
+  const fs::path image = dataset / "image_0" / FrameFileName(frame, ".png");
   if (!fs::exists(image) || !fs::exists(LabelPath(estimate, frame))) return "";
   std::string svg =
       "<figure><svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 672 376\" width=\"672\">"

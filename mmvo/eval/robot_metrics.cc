@@ -4,19 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mmvo/eval/error_stats.h"
+
 namespace mmvo {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kFailCoverage = 0.9;        // Table I: FAILED below 90 % coverage ...
-constexpr double kFailDriftFraction = 0.05;  // ... or position RMSE above 5 % of the distance
-
-double Rms(const std::vector<double>& values) {
-  if (values.empty()) return 0;
-  double sum = 0;
-  for (double v : values) sum += v * v;
-  return std::sqrt(sum / values.size());
-}
+using eval_internal::AppendError;
+using eval_internal::kRadToDeg;
+using eval_internal::Rms;
 
 // Position and rotation errors of the matched pairs after applying `align` to the estimate.
 void PoseErrors(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate,
@@ -46,9 +41,7 @@ void RelativeErrors(const std::vector<Pose3>& truth, const std::vector<Pose3>& e
   for (size_t i = 0; i + 1 < truth.size(); ++i) {
     const Pose3 truth_step = truth[i].inverse() * truth[i + 1];
     const Pose3 estimate_step = estimate[i].inverse() * estimate[i + 1];
-    const Pose3 error = truth_step.inverse() * estimate_step;
-    position.push_back(error.translation().norm());
-    angle.push_back(RotationAngle(error.linear()) * kRadToDeg);
+    AppendError(truth_step.inverse() * estimate_step, position, angle);
   }
   m.rpe_position_m = Rms(position);
   m.rpe_rotation_deg = Rms(angle);
@@ -116,7 +109,7 @@ TrajectoryMetrics EvaluateTrajectory(const Trajectory& truth, const Trajectory& 
   PoseErrors(gt, est, UmeyamaAlignment(gt, est), ate_position, ate_angle);
   m.ate_se3_m = Rms(ate_position);
   RelativeErrors(gt, est, m);
-  m.failed = m.coverage < kFailCoverage || m.rmse_position_m > kFailDriftFraction * m.distance_m;
+  m.failed = eval_internal::Failed(m.coverage, m.rmse_position_m, m.distance_m);
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "mmvo/io/frame_files.h"
 #include "mmvo/io/input_error.h"
 
 namespace mmvo {
@@ -39,9 +40,7 @@ void WriteLabels(const fs::path& path, const std::vector<LabelledFeature>& featu
 }
 
 fs::path LabelPath(const fs::path& estimate, int frame) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d.txt", frame);
-  return estimate / "labels" / name;
+  return estimate / "labels" / FrameFileName(frame, ".txt");
 }
 
 EstimateFolder ReadEstimateFolder(const fs::path& estimate) {

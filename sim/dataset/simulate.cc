@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "mmvo/io/atomic_dir.h"
+#include "mmvo/io/frame_files.h"
 #include "sim/dataset/dataset_writer.h"
 #include "sim/dataset/frame_source.h"
 #include "sim/dataset/occupancy_map.h"
@@ -24,8 +25,7 @@ int FrameCount(const Scenario& scenario) {
 namespace {
 
 void WriteFrameImages(const fs::path& root, int index, const StereoFrame& frame) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d.png", index);
+  const std::string name = mmvo::FrameFileName(index, ".png");
   // Four independent files: compress them in parallel.
   tbb::task_group group;
   group.run([&] { mmvo::WritePng(root / "image_0" / name, frame.left); });

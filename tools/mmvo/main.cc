@@ -8,6 +8,16 @@
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/mmvo/commands.h"
 
+namespace {
+
+// Bad data, scenario or arguments (exit status 2), as opposed to a failure while running (1).
+bool IsBadInput(const std::exception& e) {
+  return dynamic_cast<const mmvo::InputError*>(&e) || dynamic_cast<const sim::ScenarioError*>(&e) ||
+         dynamic_cast<const std::invalid_argument*>(&e);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "mmvo: stereo multi-motion visual odometry and its ray-traced proving ground.\n"
@@ -24,17 +34,8 @@ int main(int argc, char** argv) {
   }
   try {
     return commands.RunSelected();
-  } catch (const mmvo::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    return IsBadInput(e) ? 2 : 1;
   }
 }

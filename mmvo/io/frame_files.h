@@ -1,0 +1,17 @@
+// Per-frame file names of the dataset and estimate folders: %06d plus an extension
+// (DESIGN.md sections 5 and 6), in one place.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace mmvo {
+
+// "000042.png" for FrameFileName(42, ".png").
+inline std::string FrameFileName(int frame, const char* extension) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d%s", frame, extension);
+  return name;
+}
+
+}  // namespace mmvo
