@@ -1,4 +1,5 @@
 #include "mmvo/io/image.h"
+#include "mmvo/io/input_error.h"
 
 #include <png.h>
 
@@ -17,6 +18,11 @@ using File = std::unique_ptr<FILE, FileCloser>;
 
 [[noreturn]] void Fail(const std::filesystem::path& path, const std::string& what) {
   throw std::runtime_error(path.string() + ": " + what);
+}
+
+// A file that cannot be read or decoded is bad input (exit status 2), not a runtime failure.
+[[noreturn]] void FailInput(const std::filesystem::path& path, const std::string& what) {
+  throw InputError(path.string() + ": " + what);
 }
 
 void PngError(png_structp png, png_const_charp message) {
@@ -58,7 +64,7 @@ template <typename T>
 Image<T> ReadGreyPng(const std::filesystem::path& path) {
   constexpr int kBits = sizeof(T) * 8;
   File file(std::fopen(path.c_str(), "rb"));
-  if (!file) Fail(path, "cannot open for reading");
+  if (!file) FailInput(path, "cannot open for reading");
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, PngError, PngWarning);
   png_infop info = png_create_info_struct(png);
   Image<T> image;
@@ -80,7 +86,7 @@ Image<T> ReadGreyPng(const std::filesystem::path& path) {
     }
   } catch (const std::exception& e) {
     png_destroy_read_struct(&png, &info, nullptr);
-    Fail(path, e.what());
+    FailInput(path, e.what());
   }
   png_destroy_read_struct(&png, &info, nullptr);
   return image;

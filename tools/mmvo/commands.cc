@@ -12,6 +12,7 @@
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/mmvo/progress.h"
+#include "tools/mmvo/run_commands.h"
 
 namespace mmvo_cli {
 namespace {
@@ -48,6 +49,8 @@ struct CommandTable::Flags {
   SimulateFlags simulate;
   BenchRenderFlags bench_render;
   EvalFlags eval;
+  RunFlags run;
+  BenchRunFlags bench_run;
 };
 
 namespace {
@@ -187,6 +190,13 @@ void CommandTable::AddBench(CLI::App& app) {
                      "mrays_per_s_1spp, mrays_per_s_4spp, raw_embree_mrays_per_s, ratio (1 spp),\n"
                      "ratio_4spp, and width, height, threads, frames");
   runners_.emplace_back(render, [&f] { return RunBenchRender(f); });
+  CLI::App* run = AddBenchRunCommand(*bench, flags_->bench_run);
+  runners_.emplace_back(run, [this] { return RunBenchRun(flags_->bench_run); });
+}
+
+void CommandTable::AddRun(CLI::App& app) {
+  CLI::App* cmd = AddRunCommand(app, flags_->run);
+  runners_.emplace_back(cmd, [this] { return RunRun(flags_->run); });
 }
 
 int CommandTable::RunSelected() const {

@@ -1,0 +1,72 @@
+// One rectified stereo pair turned into what tracking needs: left-image corners with
+// descriptors, their stereo match (right u, 3D point in the left optical frame, depth sigma)
+// where one was found, and a grid for radius queries.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mmvo/frontend/descriptor.h"
+#include "mmvo/frontend/features.h"
+#include "mmvo/frontend/stereo_matcher.h"
+
+namespace mmvo {
+
+struct FrameFeature {
+  Vec2 pixel;               // left image (u, v) [px], pixel centres at +0.5
+  double u_right = -1;      // right image u [px] when stereo matched, else negative
+  Vec3 point_cam{0, 0, 0};  // left optical frame [m], valid when HasStereo()
+  double sigma_z_m = 0;     // depth standard deviation [m], valid when HasStereo()
+  Descriptor descriptor{};
+  bool HasStereo() const { return u_right >= 0; }
+};
+
+// Buckets of feature indices for "which features lie within r px of (u, v)".
+class FeatureGrid {
+ public:
+  FeatureGrid() = default;
+  FeatureGrid(const std::vector<FrameFeature>& features, int width, int height, int cell_px);
+  // Indices of features with |du| <= r and |dv| <= r (a square window), ascending.
+  void Query(const Vec2& pixel, double radius_px, const std::vector<FrameFeature>& features,
+             std::vector<int>* indices) const;
+
+ private:
+  int cell_px_ = 16, cols_ = 0, rows_ = 0;
+  std::vector<std::vector<int>> cells_;
+};
+
+struct StereoFrame {
+  int index = 0;      // frame number in the sequence
+  double time_s = 0;  // capture time [s]
+  int fast_threshold = 0;
+  std::vector<FrameFeature> features;
+  FeatureGrid grid;
+  int StereoCount() const;
+};
+
+struct FrontendOptions {
+  FeatureOptions features;
+  StereoMatchOptions stereo;
+  int grid_cell_px = 16;  // cell of the radius-query grid [px]
+  std::string Check() const;
+};
+
+struct FrontendTimings {
+  double detect_ms = 0, describe_ms = 0, stereo_ms = 0;
+};
+
+// Stateless apart from its fixed descriptor pattern: one per pipeline, no shared state.
+class StereoFrontend {
+ public:
+  StereoFrontend(const StereoRig& rig, const FrontendOptions& options);
+  StereoFrame Process(const Image8& left, const Image8& right, int index, double time_s,
+                      FrontendTimings* timings = nullptr) const;
+  const StereoRig& rig() const { return rig_; }
+
+ private:
+  StereoRig rig_;
+  FrontendOptions options_;
+  BriefExtractor brief_;
+};
+
+}  // namespace mmvo

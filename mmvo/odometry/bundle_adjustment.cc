@@ -1,0 +1,114 @@
+#include "mmvo/odometry/bundle_adjustment.h"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mmvo {
+namespace {
+
+ceres::Solver::Options QuietOptions(int iterations, ceres::LinearSolverType solver) {
+  ceres::Solver::Options options;
+  options.linear_solver_type = solver;
+  options.max_num_iterations = iterations;
+  options.num_threads = 1;  // deterministic and within the one-core budget
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  return options;
+}
+
+double Threshold(const BundleAdjustmentOptions& o, const Measurement& m) {
+  return m.u_right >= 0 ? o.chi2_stereo : o.chi2_mono;
+}
+
+ceres::CostFunction* PoseCost(const StereoRig& rig, const PoseObservation& obs, double sigma) {
+  if (obs.measurement.u_right >= 0) {
+    return new ceres::AutoDiffCostFunction<PoseOnlyError<3>, 3, 6>(
+        new PoseOnlyError<3>(rig, obs.measurement, sigma, obs.point_ref));
+  }
+  return new ceres::AutoDiffCostFunction<PoseOnlyError<2>, 2, 6>(
+      new PoseOnlyError<2>(rig, obs.measurement, sigma, obs.point_ref));
+}
+
+ceres::CostFunction* BundleCost(const StereoRig& rig, const Measurement& m, double sigma) {
+  if (m.u_right >= 0) {
+    return new ceres::AutoDiffCostFunction<ReprojectionError<3>, 3, 6, 3>(
+        new ReprojectionError<3>(rig, m, sigma));
+  }
+  return new ceres::AutoDiffCostFunction<ReprojectionError<2>, 2, 6, 3>(
+      new ReprojectionError<2>(rig, m, sigma));
+}
+
+}  // namespace
+
+std::string BundleAdjustmentOptions::Check() const {
+  if (!(pixel_sigma_px > 0)) return "pixel_sigma_px must be > 0";
+  if (!(chi2_stereo > 0) || !(chi2_mono > 0)) return "chi-square thresholds must be > 0";
+  if (pose_iterations < 1 || pose_rounds < 1 || local_iterations < 1) {
+    return "iterations and rounds must be >= 1";
+  }
+  return "";
+}
+
+std::vector<bool> OptimizePose(const StereoRig& rig,
+                               const std::vector<PoseObservation>& observations,
+                               const BundleAdjustmentOptions& o, Pose3* cam_from_ref) {
+  std::vector<bool> inlier(observations.size(), true);
+  if (observations.size() < 3) return inlier;
+  for (int round = 0; round < o.pose_rounds; ++round) {
+    PoseParameters pose = ToParameters(*cam_from_ref);
+    ceres::Problem problem;
+    for (size_t i = 0; i < observations.size(); ++i) {
+      if (!inlier[i]) continue;
+      problem.AddResidualBlock(
+          PoseCost(rig, observations[i], o.pixel_sigma_px),
+          new ceres::HuberLoss(std::sqrt(Threshold(o, observations[i].measurement))), pose.data());
+    }
+    if (problem.NumResidualBlocks() < 3) break;
+    ceres::Solver::Summary summary;
+    ceres::Solve(QuietOptions(o.pose_iterations, ceres::DENSE_QR), &problem, &summary);
+    *cam_from_ref = FromParameters(pose);
+    for (size_t i = 0; i < observations.size(); ++i) {
+      const PoseObservation& obs = observations[i];
+      inlier[i] = ObservationChi2(rig, obs.measurement, o.pixel_sigma_px, *cam_from_ref,
+                                  obs.point_ref) <= Threshold(o, obs.measurement);
+    }
+  }
+  return inlier;
+}
+
+std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustmentOptions& o,
+                                      LocalBundle* bundle) {
+  if (bundle->fixed.size() != bundle->cam_from_ref.size()) {
+    throw std::invalid_argument("OptimizeLocalBundle: one fixed flag per pose expected");
+  }
+  std::vector<PoseParameters> poses;
+  for (const Pose3& pose : bundle->cam_from_ref) poses.push_back(ToParameters(pose));
+  ceres::Problem problem;
+  for (const LocalBundle::Observation& obs : bundle->observations) {
+    problem.AddResidualBlock(BundleCost(rig, obs.measurement, o.pixel_sigma_px),
+                             new ceres::HuberLoss(std::sqrt(Threshold(o, obs.measurement))),
+                             poses[obs.camera].data(), bundle->points_ref[obs.point].data());
+  }
+  for (size_t c = 0; c < poses.size(); ++c) {
+    if (bundle->fixed[c] && problem.HasParameterBlock(poses[c].data())) {
+      problem.SetParameterBlockConstant(poses[c].data());
+    }
+  }
+  if (problem.NumResidualBlocks() > 0) {
+    ceres::Solver::Summary summary;
+    ceres::Solve(QuietOptions(o.local_iterations, ceres::DENSE_SCHUR), &problem, &summary);
+  }
+  for (size_t c = 0; c < poses.size(); ++c) bundle->cam_from_ref[c] = FromParameters(poses[c]);
+  std::vector<bool> inlier(bundle->observations.size());
+  for (size_t i = 0; i < inlier.size(); ++i) {
+    const LocalBundle::Observation& obs = bundle->observations[i];
+    inlier[i] =
+        ObservationChi2(rig, obs.measurement, o.pixel_sigma_px, bundle->cam_from_ref[obs.camera],
+                        bundle->points_ref[obs.point]) <= Threshold(o, obs.measurement);
+  }
+  return inlier;
+}
+
+}  // namespace mmvo

@@ -1,0 +1,82 @@
+// The local map of one tracked rigid body: a sliding window of key frames and the 3D points
+// they observe, in the body's reference frame. Points live only while a window key frame
+// observes them (visual odometry: no global map, no loop closure).
+#pragma once
+
+#include <deque>
+#include <map>
+#include <vector>
+
+#include "mmvo/frontend/stereo_frame.h"
+#include "mmvo/odometry/bundle_adjustment.h"
+
+namespace mmvo {
+
+struct MapPoint {
+  Vec3 position_ref;         // in the body's reference frame [m]
+  Descriptor descriptor;     // appearance at the latest key-frame observation
+  int created_keyframe = 0;  // id of the key frame that triangulated it
+  int observations = 0;      // window key frames observing it
+  int visible = 0;           // frames it was predicted inside the image
+  int found = 0;             // frames it was matched and kept as an inlier
+};
+
+struct KeyFrameObservation {
+  int point = 0;  // map point id
+  Measurement measurement;
+};
+
+struct KeyFrame {
+  int id = 0;
+  int frame_index = 0;
+  Pose3 cam_from_ref = Pose3::Identity();
+  std::vector<KeyFrameObservation> observations;
+};
+
+// One matched feature of the current frame (the inputs of a new key frame).
+struct TrackedFeature {
+  int feature = 0;  // index into the frame's features
+  int point = 0;    // map point id
+};
+
+struct LocalMapOptions {
+  int window_keyframes = 6;       // key frames in the bundle adjustment window
+  double min_depth_m = 0.3;       // nearest new point [m]
+  double max_depth_m = 25.0;      // farthest new point [m] (disparity about 1.7 px)
+  double min_found_ratio = 0.25;  // culled below this share of frames found / visible
+  int min_visible_for_ratio = 8;  // the found ratio is judged after this many predictions
+  std::string Check() const;
+};
+
+class LocalMap {
+ public:
+  explicit LocalMap(const LocalMapOptions& options) : options_(options) {}
+  void Clear();
+  bool empty() const { return keyframes_.empty(); }
+  const std::map<int, MapPoint>& points() const { return points_; }
+  std::map<int, MapPoint>& mutable_points() { return points_; }
+  const std::deque<KeyFrame>& keyframes() const { return keyframes_; }
+  const KeyFrame& last_keyframe() const { return keyframes_.back(); }
+
+  // Adds a key frame at cam_from_ref: observations of the tracked points, plus new points from
+  // the stereo features not tracked. Drops the oldest key frame beyond the window.
+  void AddKeyFrame(const StereoFrame& frame, const Pose3& cam_from_ref,
+                   const std::vector<TrackedFeature>& tracked,
+                   const std::vector<uint8_t>& usable_feature);
+  // Local bundle adjustment over the window (oldest pose fixed), then removes outlier
+  // observations and culls weak points. Returns the newest key frame's refined pose.
+  Pose3 Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options);
+
+ private:
+  void DropOldestKeyFrame();
+  void RemoveObservation(int point);
+  void CullPoints();
+
+  LocalMapOptions options_;
+  std::deque<KeyFrame> keyframes_;
+  std::map<int, MapPoint> points_;  // ordered: the same run gives the same bytes
+  int next_point_id_ = 0;
+  int next_keyframe_id_ = 0;
+};
+
+}  // namespace mmvo

@@ -1,0 +1,79 @@
+// Stereo visual odometry of the camera relative to one rigid body, in the manner of ORB-SLAM2
+// without loop closure: the local map is projected with a constant-velocity prediction and
+// matched, PnP with USAC gives a robust start, motion-only bundle adjustment refines the pose,
+// key frames follow the paper's rule and a local bundle adjustment refines the window.
+// One object tracks one rigid body; it holds no global or static state, so several run in one
+// process (one per motion label in the multi-motion pipeline).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mmvo/frontend/projection_matcher.h"
+#include "mmvo/odometry/local_map.h"
+#include "mmvo/odometry/pnp.h"
+
+namespace mmvo {
+
+struct OdometryOptions {
+  ProjectionMatchOptions match;        // search around the predicted projection
+  double wide_radius_px = 40;          // second, wider search when the first finds too few [px]
+  int min_matches_narrow = 80;         // fewer narrow matches trigger the wide search
+  int min_inliers = 25;                // fewer pose inliers: tracking is lost
+  PnpOptions pnp;                      // robust pose from the matches
+  BundleAdjustmentOptions adjustment;  // motion-only and local bundle adjustment
+  LocalMapOptions map;                 // key-frame window, new points, culling
+  int keyframe_interval = 5;           // a key frame at least every this many frames (paper)
+  int keyframe_min_matches = 500;      // or when fewer points match the last key frame (paper)
+  std::string Check() const;
+};
+
+struct OdometryTimings {
+  double match_ms = 0, pnp_ms = 0, pose_ms = 0, keyframe_ms = 0;
+};
+
+struct TrackResult {
+  Pose3 ref_from_cam = Pose3::Identity();  // camera pose in the body's reference frame
+  bool keyframe = false;
+  bool initialised = false;  // this frame (re)started the map
+  bool lost = false;         // tracking failed here; the pose is the motion prediction
+  std::string loss_reason;   // why, when lost
+  int visible_points = 0;    // local map points predicted inside the image
+  int matches = 0;           // matched by projection
+  int pnp_inliers = 0;
+  int inliers = 0;  // kept by motion-only bundle adjustment
+  int matched_last_keyframe = 0;
+  std::vector<int> inlier_features;  // frame feature indices used for the pose
+  OdometryTimings timings;
+};
+
+class StereoOdometry {
+ public:
+  StereoOdometry(const StereoRig& rig, const OdometryOptions& options);
+  // Tracks one frame. usable_feature (optional, one flag per frame feature) limits tracking
+  // to the features of this rigid body. The first frame defines the reference frame.
+  TrackResult Track(const StereoFrame& frame, const std::vector<uint8_t>* usable_feature = nullptr);
+  const LocalMap& map() const { return map_; }
+
+ private:
+  struct Matches {
+    std::vector<int> point_ids;  // per match: map point
+    std::vector<int> features;   // per match: frame feature
+  };
+  Matches MatchLocalMap(const StereoFrame& frame, const Pose3& cam_from_ref,
+                        const std::vector<uint8_t>& usable, int* visible);
+  Pose3 RobustStart(const Matches& matches, const StereoFrame& frame, const Pose3& predicted,
+                    int* pnp_inliers) const;
+  void Restart(const StereoFrame& frame, const Pose3& ref_from_cam,
+               const std::vector<uint8_t>& usable, TrackResult* result);
+
+  StereoRig rig_;
+  OdometryOptions options_;
+  LocalMap map_;
+  bool started_ = false;
+  Pose3 last_ref_from_cam_ = Pose3::Identity();
+  Pose3 velocity_ = Pose3::Identity();  // last_cam_from_cam over the previous frame step
+  int frames_since_keyframe_ = 0;
+};
+
+}  // namespace mmvo

@@ -1,0 +1,187 @@
+#include "mmvo/pipeline/run_options.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "mmvo/io/input_error.h"
+
+namespace mmvo {
+namespace {
+
+using FieldRef = std::variant<int*, double*, uint32_t*>;
+
+// The one list of configurable fields, by dotted YAML path: reading and printing both use it,
+// so the two can never disagree.
+std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
+  FeatureOptions& f = o.frontend.features;
+  StereoMatchOptions& s = o.frontend.stereo;
+  OdometryOptions& d = o.odometry;
+  return {
+      {"frontend.features.fast_threshold", &f.fast_threshold},
+      {"frontend.features.min_fast_threshold", &f.min_fast_threshold},
+      {"frontend.features.cell_px", &f.cell_px},
+      {"frontend.features.max_per_cell", &f.max_per_cell},
+      {"frontend.features.min_features", &f.min_features},
+      {"frontend.features.border_px", &f.border_px},
+      {"frontend.stereo.patch_radius", &s.patch_radius},
+      {"frontend.stereo.min_disparity_px", &s.min_disparity_px},
+      {"frontend.stereo.max_disparity_px", &s.max_disparity_px},
+      {"frontend.stereo.max_lr_difference_px", &s.max_lr_difference_px},
+      {"frontend.stereo.uniqueness", &s.uniqueness},
+      {"frontend.stereo.sigma_disparity_px", &s.sigma_disparity_px},
+      {"frontend.grid_cell_px", &o.frontend.grid_cell_px},
+      {"odometry.match.radius_px", &d.match.radius_px},
+      {"odometry.match.max_hamming", &d.match.max_hamming},
+      {"odometry.match.ratio", &d.match.ratio},
+      {"odometry.wide_radius_px", &d.wide_radius_px},
+      {"odometry.min_matches_narrow", &d.min_matches_narrow},
+      {"odometry.min_inliers", &d.min_inliers},
+      {"odometry.pnp.threshold_px", &d.pnp.threshold_px},
+      {"odometry.pnp.confidence", &d.pnp.confidence},
+      {"odometry.pnp.max_iterations", &d.pnp.max_iterations},
+      {"odometry.pnp.seed", &d.pnp.seed},
+      {"odometry.adjustment.pixel_sigma_px", &d.adjustment.pixel_sigma_px},
+      {"odometry.adjustment.chi2_stereo", &d.adjustment.chi2_stereo},
+      {"odometry.adjustment.chi2_mono", &d.adjustment.chi2_mono},
+      {"odometry.adjustment.pose_iterations", &d.adjustment.pose_iterations},
+      {"odometry.adjustment.pose_rounds", &d.adjustment.pose_rounds},
+      {"odometry.adjustment.local_iterations", &d.adjustment.local_iterations},
+      {"odometry.map.window_keyframes", &d.map.window_keyframes},
+      {"odometry.map.min_depth_m", &d.map.min_depth_m},
+      {"odometry.map.max_depth_m", &d.map.max_depth_m},
+      {"odometry.map.min_found_ratio", &d.map.min_found_ratio},
+      {"odometry.map.min_visible_for_ratio", &d.map.min_visible_for_ratio},
+      {"odometry.keyframe_interval", &d.keyframe_interval},
+      {"odometry.keyframe_min_matches", &d.keyframe_min_matches},
+  };
+}
+
+std::string Where(const std::filesystem::path& path, const YAML::Mark& mark) {
+  return path.string() + ":" + std::to_string(mark.line + 1) + ":" +
+         std::to_string(mark.column + 1);
+}
+
+struct Leaf {
+  YAML::Node value;
+  YAML::Mark key_mark;
+};
+
+// Flattens a YAML map into dotted paths; anything but nested maps of scalars is an error.
+void Flatten(const std::filesystem::path& path, const YAML::Node& node, const std::string& prefix,
+             std::map<std::string, Leaf>* leaves) {
+  for (const auto& entry : node) {
+    const std::string key = prefix + entry.first.as<std::string>();
+    if (entry.second.IsMap()) {
+      Flatten(path, entry.second, key + ".", leaves);
+    } else if (entry.second.IsScalar()) {
+      (*leaves)[key] = {entry.second, entry.first.Mark()};
+    } else {
+      throw InputError(Where(path, entry.second.Mark()) + ": key '" + key +
+                       "': expected a number or a map of options");
+    }
+  }
+}
+
+template <typename T>
+void Assign(const std::filesystem::path& path, const std::string& key, const YAML::Node& node,
+            T* field) {
+  try {
+    if constexpr (std::is_same_v<T, uint32_t>) {
+      const long long value = node.as<long long>();
+      if (value < 0 || value > 0xFFFFFFFFll) throw YAML::Exception(node.Mark(), "range");
+      *field = uint32_t(value);
+    } else {
+      *field = node.as<T>();
+    }
+  } catch (const YAML::Exception&) {
+    const char* expected = std::is_same_v<T, double> ? "a number" : "an integer";
+    throw InputError(Where(path, node.Mark()) + ": key '" + key + "': expected " + expected +
+                     ", got '" + node.Scalar() + "'");
+  }
+}
+
+// Nested maps of numbers, in the order of Fields(): the YAML twin of RunOptionsJson.
+void EmitJson(const nlohmann::ordered_json& json, YAML::Emitter* out) {
+  if (!json.is_object()) {
+    if (json.is_number_float()) {
+      *out << json.get<double>();
+    } else {
+      *out << json.get<long long>();
+    }
+    return;
+  }
+  *out << YAML::BeginMap;
+  for (const auto& [key, value] : json.items()) {
+    *out << YAML::Key << key << YAML::Value;
+    EmitJson(value, out);
+  }
+  *out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string RunOptions::Check() const {
+  if (std::string e = frontend.Check(); !e.empty()) return "frontend." + e;
+  if (std::string e = odometry.Check(); !e.empty()) return "odometry." + e;
+  return "";
+}
+
+void LoadRunOptions(const std::filesystem::path& path, RunOptions* options) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(path.string() + ": cannot open for reading");
+  } catch (const YAML::Exception& e) {
+    throw InputError(Where(path, e.mark) + ": " + e.msg);
+  }
+  if (root.IsNull()) return;  // an empty file changes nothing
+  if (!root.IsMap()) throw InputError(Where(path, root.Mark()) + ": expected a map of options");
+  std::map<std::string, Leaf> leaves;
+  Flatten(path, root, "", &leaves);
+  std::set<std::string> used;
+  for (auto& [key, field] : Fields(*options)) {
+    const auto it = leaves.find(key);
+    if (it == leaves.end()) continue;
+    used.insert(key);
+    std::visit([&](auto* target) { Assign(path, key, it->second.value, target); }, field);
+  }
+  for (const auto& [key, leaf] : leaves) {
+    if (!used.count(key)) {
+      throw InputError(Where(path, leaf.key_mark) + ": key '" + key +
+                       "': unknown option (mmvo run --print-config lists them all)");
+    }
+  }
+  if (std::string e = options->Check(); !e.empty()) {
+    throw InputError(path.string() + ": invalid options: " + e);
+  }
+}
+
+std::string RunOptionsYaml(const RunOptions& options) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(9);
+  EmitJson(RunOptionsJson(options), &out);
+  return std::string(out.c_str()) + "\n";
+}
+
+nlohmann::ordered_json RunOptionsJson(const RunOptions& options) {
+  RunOptions copy = options;
+  nlohmann::ordered_json json = nlohmann::ordered_json::object();
+  for (const auto& [key, field] : Fields(copy)) {
+    std::string pointer = "/" + key;
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    std::visit([&](auto* value) { json[nlohmann::ordered_json::json_pointer(pointer)] = *value; },
+               field);
+  }
+  return json;
+}
+
+}  // namespace mmvo

@@ -1,0 +1,69 @@
+#include "mmvo/pipeline/run_options.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mmvo/io/input_error.h"
+
+namespace mmvo {
+namespace {
+
+std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string LoadError(const std::string& text) {
+  RunOptions options;
+  try {
+    LoadRunOptions(WriteFile("mmvo_run_options.yaml", text), &options);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunOptions, PrintedYamlLoadsBackToTheSameOptions) {
+  RunOptions changed;
+  changed.frontend.features.fast_threshold = 33;
+  changed.odometry.pnp.seed = 77;
+  changed.odometry.map.max_depth_m = 12.5;
+  const std::string yaml = RunOptionsYaml(changed);
+  RunOptions loaded;
+  LoadRunOptions(WriteFile("mmvo_round_trip.yaml", yaml), &loaded);
+  EXPECT_EQ(RunOptionsYaml(loaded), yaml);
+  EXPECT_EQ(loaded.frontend.features.fast_threshold, 33);
+  EXPECT_EQ(loaded.odometry.pnp.seed, 77u);
+  EXPECT_EQ(loaded.odometry.map.max_depth_m, 12.5);
+  EXPECT_EQ(RunOptionsJson(loaded)["odometry"]["map"]["max_depth_m"], 12.5);
+}
+
+TEST(RunOptions, PartialFileKeepsTheDefaults) {
+  RunOptions options;
+  LoadRunOptions(WriteFile("mmvo_partial.yaml", "odometry:\n  keyframe_interval: 3\n"), &options);
+  EXPECT_EQ(options.odometry.keyframe_interval, 3);
+  EXPECT_EQ(options.odometry.keyframe_min_matches, RunOptions{}.odometry.keyframe_min_matches);
+}
+
+TEST(RunOptions, ErrorsNameFileLineAndKey) {
+  EXPECT_THAT(LoadError("odometry:\n  keyframe_intervall: 3\n"),
+              ::testing::HasSubstr("mmvo_run_options.yaml:2:3: key 'odometry.keyframe_intervall': "
+                                   "unknown option"));
+  EXPECT_THAT(LoadError("frontend:\n  features:\n    fast_threshold: high\n"),
+              ::testing::HasSubstr(":3:21: key 'frontend.features.fast_threshold': expected an "
+                                   "integer, got 'high'"));
+  EXPECT_THAT(LoadError("odometry:\n  pnp: [1, 2]\n"),
+              ::testing::HasSubstr(":2:8: key 'odometry.pnp': expected a number or a map"));
+  EXPECT_THAT(LoadError("odometry:\n  keyframe_interval: 0\n"),
+              ::testing::HasSubstr("invalid options: odometry.keyframe_interval must be >= 1"));
+  EXPECT_THAT(LoadError("odometry: {\n"), ::testing::HasSubstr("mmvo_run_options.yaml:"));
+  EXPECT_EQ(LoadError(""), "") << "an empty file changes nothing";
+  RunOptions options;
+  EXPECT_THROW(LoadRunOptions("/nonexistent/run.yaml", &options), InputError);
+}
+
+}  // namespace
+}  // namespace mmvo

@@ -1,0 +1,52 @@
+#include "mmvo/pipeline/stereo_sequence.h"
+
+#include "mmvo/io/frame_files.h"
+#include "mmvo/io/input_error.h"
+
+namespace mmvo {
+namespace {
+
+std::filesystem::path ImagePath(const std::filesystem::path& folder, int camera, int frame) {
+  return folder / ("image_" + std::to_string(camera)) / FrameFileName(frame, ".png");
+}
+
+}  // namespace
+
+StereoSequence::StereoSequence(std::filesystem::path folder) : folder_(std::move(folder)) {
+  if (!std::filesystem::is_directory(folder_)) {
+    throw InputError(folder_.string() + ": not a folder");
+  }
+  times_ = ReadTimes(folder_ / "times.txt");
+  if (times_.empty()) throw InputError((folder_ / "times.txt").string() + ": no frames");
+  const Image8 first = ReadPng8(ImagePath(folder_, 0, 0));
+  rig_ = ReadKittiCalib(folder_ / "calib.txt", first.width, first.height);
+  for (int frame : {0, size() - 1}) {
+    for (int camera : {0, 1}) {
+      if (!std::filesystem::exists(ImagePath(folder_, camera, frame))) {
+        throw InputError(ImagePath(folder_, camera, frame).string() +
+                         ": missing (times.txt lists " + std::to_string(size()) + " frames)");
+      }
+    }
+  }
+  const std::filesystem::path start = folder_ / "start_pose.tum";
+  if (std::filesystem::exists(start)) {
+    const Trajectory poses = ReadTum(start);
+    if (poses.size() != 1) throw InputError(start.string() + ": expected exactly one pose");
+    start_pose_ = poses.front().pose;
+  }
+}
+
+void StereoSequence::Load(int frame, Image8* left, Image8* right) const {
+  *left = ReadPng8(ImagePath(folder_, 0, frame));
+  *right = ReadPng8(ImagePath(folder_, 1, frame));
+  for (const auto& [image, camera] : {std::pair{left, 0}, std::pair{right, 1}}) {
+    if (image->width != rig_.left.width || image->height != rig_.left.height) {
+      throw InputError(ImagePath(folder_, camera, frame).string() + ": " +
+                       std::to_string(image->width) + "x" + std::to_string(image->height) +
+                       " image, expected " + std::to_string(rig_.left.width) + "x" +
+                       std::to_string(rig_.left.height) + " as frame 0");
+    }
+  }
+}
+
+}  // namespace mmvo
