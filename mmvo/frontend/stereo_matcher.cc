@@ -47,8 +47,10 @@ Search SearchRow(const Image8& from, const Image8& to, int x, int y, int sign,
   s.subpixel = s.best;
   if (s.best > o.min_disparity_px && cost[s.best + 1] != std::numeric_limits<int>::max()) {
     const double a = cost[s.best - 1], b = cost[s.best], c = cost[s.best + 1];
-    const double denominator = a - 2 * b + c;
-    if (denominator > 0) s.subpixel = s.best + 0.5 * (a - c) / denominator;
+    // Equiangular (V) fit: SAD grows linearly away from its minimum, so a parabola would
+    // pull sub-pixel disparities towards whole pixels ("pixel locking").
+    const double rise = std::max(a, c) - b;
+    if (rise > 0) s.subpixel = s.best + 0.5 * (a - c) / rise;
   }
   return s;
 }

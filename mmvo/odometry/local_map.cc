@@ -7,6 +7,9 @@ namespace mmvo {
 
 std::string LocalMapOptions::Check() const {
   if (window_keyframes < 2) return "window_keyframes must be >= 2";
+  if (retained_keyframes < window_keyframes) {
+    return "retained_keyframes must be >= window_keyframes";
+  }
   if (!(min_depth_m > 0) || !(max_depth_m > min_depth_m)) {
     return "depths must satisfy 0 < min_depth_m < max_depth_m";
   }
@@ -47,7 +50,7 @@ void LocalMap::AddKeyFrame(const StereoFrame& frame, const Pose3& cam_from_ref,
     kf.observations.push_back({id, {f.pixel, f.u_right}});
   }
   keyframes_.push_back(std::move(kf));
-  while (int(keyframes_.size()) > options_.window_keyframes) DropOldestKeyFrame();
+  while (int(keyframes_.size()) > options_.retained_keyframes) DropOldestKeyFrame();
 }
 
 void LocalMap::RemoveObservation(int point) {
@@ -63,27 +66,38 @@ void LocalMap::DropOldestKeyFrame() {
 }
 
 Pose3 LocalMap::Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options) {
+  const int count = int(keyframes_.size());
+  const int first_free = std::max(0, count - options_.window_keyframes);
+  // Points of the window's key frames; their observations from older key frames tie the
+  // window to the fixed past.
   LocalBundle bundle;
   std::unordered_map<int, int> bundle_index;  // map point id -> index in bundle.points_ref
-  for (const auto& [id, point] : points_) {
-    bundle_index[id] = int(bundle.points_ref.size());
-    bundle.points_ref.push_back(point.position_ref);
-  }
-  for (size_t c = 0; c < keyframes_.size(); ++c) {
-    bundle.cam_from_ref.push_back(keyframes_[c].cam_from_ref);
-    bundle.fixed.push_back(c == 0);  // the oldest key frame holds the gauge
+  for (int c = first_free; c < count; ++c) {
     for (const KeyFrameObservation& obs : keyframes_[c].observations) {
-      bundle.observations.push_back({int(c), bundle_index.at(obs.point), obs.measurement});
+      if (bundle_index.emplace(obs.point, int(bundle.points_ref.size())).second) {
+        bundle.points_ref.push_back(points_.at(obs.point).position_ref);
+      }
     }
   }
-  if (keyframes_.size() >= 2) {
+  std::vector<std::vector<int>> slot(count);  // observation -> bundle observation, or -1
+  for (int c = 0; c < count; ++c) {
+    bundle.cam_from_ref.push_back(keyframes_[c].cam_from_ref);
+    // The oldest pose holds the gauge while the map is younger than the window.
+    bundle.fixed.push_back(c < first_free || c == 0);
+    for (const KeyFrameObservation& obs : keyframes_[c].observations) {
+      const auto it = bundle_index.find(obs.point);
+      slot[c].push_back(it == bundle_index.end() ? -1 : int(bundle.observations.size()));
+      if (it != bundle_index.end()) bundle.observations.push_back({c, it->second, obs.measurement});
+    }
+  }
+  if (count >= 2) {
     const std::vector<bool> inlier = OptimizeLocalBundle(rig, options, &bundle);
-    size_t o = 0;
-    for (size_t c = 0; c < keyframes_.size(); ++c) {
+    for (int c = 0; c < count; ++c) {
       keyframes_[c].cam_from_ref = bundle.cam_from_ref[c];
       std::vector<KeyFrameObservation> kept;
-      for (const KeyFrameObservation& obs : keyframes_[c].observations) {
-        if (inlier[o++]) {
+      for (size_t k = 0; k < keyframes_[c].observations.size(); ++k) {
+        const KeyFrameObservation& obs = keyframes_[c].observations[k];
+        if (slot[c][k] < 0 || inlier[slot[c][k]]) {
           kept.push_back(obs);
         } else {
           RemoveObservation(obs.point);
@@ -91,7 +105,11 @@ Pose3 LocalMap::Optimize(const StereoRig& rig, const BundleAdjustmentOptions& op
       }
       keyframes_[c].observations = std::move(kept);
     }
-    for (auto& [id, point] : points_) point.position_ref = bundle.points_ref[bundle_index.at(id)];
+    for (const auto& [id, index] : bundle_index) {
+      if (auto it = points_.find(id); it != points_.end()) {
+        it->second.position_ref = bundle.points_ref[index];
+      }
+    }
   }
   CullPoints();
   return keyframes_.back().cam_from_ref;

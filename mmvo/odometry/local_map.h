@@ -1,6 +1,7 @@
-// The local map of one tracked rigid body: a sliding window of key frames and the 3D points
-// they observe, in the body's reference frame. Points live only while a window key frame
-// observes them (visual odometry: no global map, no loop closure).
+// The local map of one tracked rigid body: the latest key frames and the 3D points they
+// observe, in the body's reference frame. Points live while a retained key frame observes
+// them (visual odometry: no global map, no loop closure). Local bundle adjustment refines the
+// newest key frames and their points, with the older key frames that see those points fixed.
 #pragma once
 
 #include <deque>
@@ -40,7 +41,9 @@ struct TrackedFeature {
 };
 
 struct LocalMapOptions {
-  int window_keyframes = 6;       // key frames in the bundle adjustment window
+  int window_keyframes = 6;     // newest key frames whose poses local BA refines
+  int retained_keyframes = 20;  // key frames kept (the older ones fixed in local BA); their
+                                // points stay in the map, so long tracks anchor the pose
   double min_depth_m = 0.3;       // nearest new point [m]
   double max_depth_m = 25.0;      // farthest new point [m] (disparity about 1.7 px)
   double min_found_ratio = 0.25;  // culled below this share of frames found / visible
@@ -59,11 +62,11 @@ class LocalMap {
   const KeyFrame& last_keyframe() const { return keyframes_.back(); }
 
   // Adds a key frame at cam_from_ref: observations of the tracked points, plus new points from
-  // the stereo features not tracked. Drops the oldest key frame beyond the window.
+  // the stereo features not tracked. Drops the oldest key frame beyond retained_keyframes.
   void AddKeyFrame(const StereoFrame& frame, const Pose3& cam_from_ref,
                    const std::vector<TrackedFeature>& tracked,
                    const std::vector<uint8_t>& usable_feature);
-  // Local bundle adjustment over the window (oldest pose fixed), then removes outlier
+  // Local bundle adjustment over the window (older key frames fixed), then removes outlier
   // observations and culls weak points. Returns the newest key frame's refined pose.
   Pose3 Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options);
 

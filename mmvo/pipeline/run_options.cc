@@ -55,6 +55,7 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"odometry.adjustment.pose_rounds", &d.adjustment.pose_rounds},
       {"odometry.adjustment.local_iterations", &d.adjustment.local_iterations},
       {"odometry.map.window_keyframes", &d.map.window_keyframes},
+      {"odometry.map.retained_keyframes", &d.map.retained_keyframes},
       {"odometry.map.min_depth_m", &d.map.min_depth_m},
       {"odometry.map.max_depth_m", &d.map.max_depth_m},
       {"odometry.map.min_found_ratio", &d.map.min_found_ratio},
