@@ -33,3 +33,15 @@ add_test(NAME eval_report_chromium
           -P ${PROJECT_SOURCE_DIR}/tests/report_chromium.cmake)
 set_tests_properties(eval_report_chromium PROPERTIES LABELS report TIMEOUT 600)
 mmvo_test(stereo_on_rendered_test SOURCES stereo_on_rendered_test.cc DEPS mmvo_frontend sim_dataset)
+# Classic VO end to end (simulate, run, eval): gate = shortened static scenarios (default CI
+# run, about a minute), paper = the whole of sequences I and II (about 10 minutes).
+add_executable(classic_vo_test classic_vo_test.cc)
+target_link_libraries(classic_vo_test PRIVATE mmvo_pipeline mmvo_eval sim_dataset sim_scenario
+  GTest::gtest GTest::gtest_main)
+target_compile_definitions(classic_vo_test PRIVATE MMVO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/classic_vo")
+add_test(NAME classic_vo_gate COMMAND classic_vo_test --gtest_filter=Gate.*
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(classic_vo_gate PROPERTIES LABELS gate TIMEOUT 1200)
+add_test(NAME classic_vo_paper COMMAND classic_vo_test --gtest_filter=Paper.*
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(classic_vo_paper PROPERTIES LABELS paper TIMEOUT 3600)

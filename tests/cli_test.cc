@@ -125,4 +125,79 @@ TEST(Cli, HelpExplainsEveryFlag) {
   }
 }
 
+// A short rendered dataset for the run tests (12 frames of the gate scenario).
+fs::path ShortDataset() {
+  const fs::path out = fs::temp_directory_path() / "mmvo_cli_run_dataset";
+  if (!fs::exists(out / "times.txt")) {
+    const Result r = RunMmvo("simulate tests/data/scenarios/gate_l_turn_static.yaml -o " +
+                             out.string() + " --frames 12");
+    EXPECT_EQ(r.status, 0) << r.output;
+  }
+  return out;
+}
+
+TEST(Cli, RunWritesAnEstimateFolderAndBenchReportsStages) {
+  const fs::path dataset = ShortDataset(), estimate = fs::temp_directory_path() / "mmvo_cli_est";
+  fs::remove_all(estimate);
+  const Result r = RunMmvo("run " + dataset.string() + " -o " + estimate.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream cam0(estimate / "cam0.tum");
+  int lines = 0;
+  for (std::string line; std::getline(cam0, line);) ++lines;
+  EXPECT_EQ(lines, 12);
+  EXPECT_TRUE(fs::exists(estimate / "labels" / "000011.txt"));
+  std::ifstream run_json(estimate / "run.json");
+  const std::string json((std::istreambuf_iterator<char>(run_json)), {});
+  for (const char* key : {"\"config\"", "\"ms_per_stage\"", "\"tracking_losses\"", "\"fps\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  const fs::path bench_json = fs::temp_directory_path() / "mmvo_cli_bench_run.json";
+  const Result bench =
+      RunMmvo("bench run " + dataset.string() + " --frames 6 --json " + bench_json.string());
+  EXPECT_EQ(bench.status, 0) << bench.output;
+  std::ifstream bench_in(bench_json);
+  const std::string bench_text((std::istreambuf_iterator<char>(bench_in)), {});
+  EXPECT_NE(bench_text.find("\"ms_per_stage\""), std::string::npos);
+  EXPECT_NE(bench_text.find("\"fps\""), std::string::npos);
+}
+
+TEST(Cli, RunWithABadConfigExitsWithStatus2AndWritesNothing) {
+  const fs::path estimate = fs::temp_directory_path() / "mmvo_cli_est_bad";
+  fs::remove_all(estimate);
+  const fs::path config = WriteScenario("cli_run_bad.yaml", "odometry:\n  keyframe_intervall: 3\n");
+  const Result r = RunMmvo("run " + ShortDataset().string() + " -o " + estimate.string() +
+                           " --config " + config.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("cli_run_bad.yaml:2:3: key 'odometry.keyframe_intervall'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(estimate));
+}
+
+TEST(Cli, RunOnAFolderWithoutCalibrationExitsWithStatus2) {
+  const fs::path folder = fs::temp_directory_path() / "mmvo_cli_run_no_calib";
+  fs::remove_all(folder);
+  fs::copy(ShortDataset(), folder, fs::copy_options::recursive);
+  fs::remove(folder / "calib.txt");
+  const Result r = RunMmvo("run " + folder.string() + " -o /tmp/mmvo_cli_est_none");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("calib.txt"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunPrintsItsConfigAndExplainsEveryFlag) {
+  const Result config = RunMmvo("run --print-config");
+  EXPECT_EQ(config.status, 0);
+  EXPECT_NE(config.output.find("keyframe_interval: 5"), std::string::npos) << config.output;
+  EXPECT_NE(config.output.find("keyframe_min_matches: 500"), std::string::npos);
+  const Result help = RunMmvo("run --help");
+  for (const char* flag : {"--output", "--mode", "--config", "--print-config", "--frames"}) {
+    EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+  }
+  const Result bench = RunMmvo("bench run --help");
+  for (const char* flag : {"--config", "--frames", "--json"}) {
+    EXPECT_NE(bench.output.find(flag), std::string::npos) << flag;
+  }
+  EXPECT_EQ(RunMmvo("run --mode multi " + ShortDataset().string() + " -o /tmp/x").status, 2);
+}
+
 }  // namespace

@@ -15,7 +15,7 @@ struct FeatureOptions {
   int min_fast_threshold = 7;  // the adaptive threshold never goes below this
   int cell_px = 32;            // bucketing cell edge [px]
   int max_per_cell = 6;        // corners kept per cell (strongest first)
-  int min_features = 300;      // fewer kept corners lower the threshold (x 0.7 per step)
+  int min_features = 800;      // fewer kept corners lower the threshold (x 0.7 per step)
   int border_px = 12;          // no corner closer to the border [px] (matching patches)
   std::string Check() const;   // empty when valid
 };

@@ -1,5 +1,4 @@
 #include "mmvo/io/image.h"
-#include "mmvo/io/input_error.h"
 
 #include <png.h>
 
@@ -7,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "mmvo/io/input_error.h"
 
 namespace mmvo {
 namespace {

@@ -1,0 +1,76 @@
+// Classic stereo VO end to end: simulate a static scenario, run `mmvo run --mode classic`'s
+// library code on the written folder, and judge it with `mmvo eval`'s. Gate (label gate):
+// shortened scenarios; paper (label paper): the whole of sequences I and II. The bounds are
+// issue 4's acceptance: robot position RMSE <= 0.05 m, rotation RMSE <= 0.5 deg.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "mmvo/eval/evaluate.h"
+#include "mmvo/pipeline/classic_run.h"
+#include "sim/dataset/simulate.h"
+#include "sim/scenario/scenario_yaml.h"
+
+namespace mmvo {
+namespace {
+
+constexpr double kMaxPositionRmseM = 0.05;
+constexpr double kMaxRotationRmseDeg = 0.5;
+
+struct Outcome {
+  Evaluation evaluation;
+  ClassicRunSummary run;
+};
+
+Outcome SimulateRunEvaluate(const std::string& scenario_file, int frames) {
+  const sim::Scenario scenario = sim::LoadScenario(scenario_file);
+  const std::filesystem::path root = std::filesystem::path(MMVO_TEST_OUTPUT) / scenario.name;
+  const std::filesystem::path dataset = root.string() + "_dataset";
+  const std::filesystem::path estimate = root.string() + "_estimate";
+  std::filesystem::create_directories(root.parent_path());
+  sim::SimulateOptions simulate;
+  simulate.max_frames = frames;
+  sim::Simulate(scenario, dataset, simulate);
+  Outcome outcome;
+  outcome.run = RunClassic(StereoSequence(dataset), estimate, RunOptions{}, {});
+  outcome.evaluation = Evaluate(dataset, estimate);
+  std::printf("%s", outcome.evaluation.Table().c_str());
+  return outcome;
+}
+
+void ExpectWithinBounds(const Outcome& o) {
+  const TrajectoryMetrics& robot = o.evaluation.robot;
+  EXPECT_FALSE(robot.failed);
+  EXPECT_DOUBLE_EQ(robot.coverage, 1.0);
+  EXPECT_TRUE(o.run.losses.empty())
+      << o.run.losses.size() << " tracking losses, the first at frame "
+      << (o.run.losses.empty() ? -1 : o.run.losses[0].frame);
+  EXPECT_LE(robot.rmse_position_m, kMaxPositionRmseM)
+      << "robot position RMSE " << robot.rmse_position_m << " m exceeds the bound "
+      << kMaxPositionRmseM << " m by " << robot.rmse_position_m - kMaxPositionRmseM << " m";
+  EXPECT_LE(robot.rmse_rotation_deg, kMaxRotationRmseDeg)
+      << "robot rotation RMSE " << robot.rmse_rotation_deg << " deg exceeds the bound "
+      << kMaxRotationRmseDeg << " deg by " << robot.rmse_rotation_deg - kMaxRotationRmseDeg
+      << " deg";
+}
+
+// 8.4 m with a left turn at a weakly textured (plaster) corner.
+TEST(Gate, ShortenedSequenceOneWithItsTurn) {
+  ExpectWithinBounds(SimulateRunEvaluate("tests/data/scenarios/gate_l_turn_static.yaml", -1));
+}
+
+// The first 15 s (6 m) of sequence II.
+TEST(Gate, StartOfSequenceTwo) {
+  ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq2_s_shaped_static.yaml", 450));
+}
+
+TEST(Paper, SequenceOne) {
+  ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq1_l_shaped_static.yaml", -1));
+}
+
+TEST(Paper, SequenceTwo) {
+  ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq2_s_shaped_static.yaml", -1));
+}
+
+}  // namespace
+}  // namespace mmvo
