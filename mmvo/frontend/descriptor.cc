@@ -27,18 +27,24 @@ std::vector<Descriptor> BriefExtractor::Compute(const Image8& image,
   cv::Mat smooth;
   cv::GaussianBlur(mat, smooth, cv::Size(5, 5), 1.2, 1.2, cv::BORDER_REPLICATE);
   std::vector<Descriptor> descriptors(features.size());
+  // The pattern as offsets from the centre pixel in the smoothed image's memory.
+  const int stride = int(smooth.step[0]);
+  std::array<std::pair<int, int>, 256> offsets;
+  for (int bit = 0; bit < 256; ++bit) {
+    const Pair& p = pattern_[bit];
+    offsets[bit] = {p.y0 * stride + p.x0, p.y1 * stride + p.x1};
+  }
   for (size_t i = 0; i < features.size(); ++i) {
     const int x = int(features[i].u), y = int(features[i].v);
     if (x < kRadius || y < kRadius || x >= image.width - kRadius || y >= image.height - kRadius) {
       throw std::invalid_argument("BriefExtractor: feature too close to the border");
     }
+    const uint8_t* centre = smooth.ptr<uint8_t>(y) + x;
     Descriptor& d = descriptors[i];
     d.fill(0);
     for (int bit = 0; bit < 256; ++bit) {
-      const Pair& p = pattern_[bit];
-      if (smooth.at<uint8_t>(y + p.y0, x + p.x0) < smooth.at<uint8_t>(y + p.y1, x + p.x1)) {
-        d[bit >> 6] |= uint64_t{1} << (bit & 63);
-      }
+      const uint64_t less = centre[offsets[bit].first] < centre[offsets[bit].second];
+      d[bit >> 6] |= less << (bit & 63);
     }
   }
   return descriptors;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <limits>
 #include <stdexcept>
 
@@ -9,7 +12,7 @@ namespace mmvo {
 namespace {
 
 // SAD between the patch of `a` at (xa, y) and of `b` at (xb, y); both patches inside.
-int PatchSad(const Image8& a, int xa, const Image8& b, int xb, int y, int r) {
+int PatchSadScalar(const Image8& a, int xa, const Image8& b, int xb, int y, int r) {
   int sad = 0;
   for (int dy = -r; dy <= r; ++dy) {
     const uint8_t* pa = &a.at(xa - r, y + dy);
@@ -18,6 +21,36 @@ int PatchSad(const Image8& a, int xa, const Image8& b, int xb, int y, int r) {
   }
   return sad;
 }
+
+#ifdef __SSE2__
+// The same with one PSADBW per patch row (SSE2 is part of every x86-64 CPU): 16 bytes are
+// loaded and the ones past the patch masked to zero on both sides. The loads reach up to
+// 15 - 2r bytes past the patch, which the caller keeps inside the image buffer.
+int PatchSad(const Image8& a, int xa, const Image8& b, int xb, int y, int r) {
+  auto fits = [&](const Image8& image, int x) {  // the last row's 16-byte load stays inside
+    return size_t(y + r) * image.width + (x - r) + 16 <= image.pixels.size();
+  };
+  if (2 * r + 1 > 16 || !fits(a, xa) || !fits(b, xb)) return PatchSadScalar(a, xa, b, xb, y, r);
+  // 16 bytes read from &kMaskBytes[16 - w] are w times 0xFF, then zeros.
+  static constexpr uint8_t kMaskBytes[32] = {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
+                                             0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+  const __m128i mask =
+      _mm_loadu_si128(reinterpret_cast<const __m128i*>(&kMaskBytes[16 - (2 * r + 1)]));
+  __m128i sum = _mm_setzero_si128();
+  for (int dy = -r; dy <= r; ++dy) {
+    const __m128i pa = _mm_and_si128(
+        mask, _mm_loadu_si128(reinterpret_cast<const __m128i*>(&a.at(xa - r, y + dy))));
+    const __m128i pb = _mm_and_si128(
+        mask, _mm_loadu_si128(reinterpret_cast<const __m128i*>(&b.at(xb - r, y + dy))));
+    sum = _mm_add_epi64(sum, _mm_sad_epu8(pa, pb));
+  }
+  return _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_srli_si128(sum, 8));
+}
+#else
+int PatchSad(const Image8& a, int xa, const Image8& b, int xb, int y, int r) {
+  return PatchSadScalar(a, xa, b, xb, y, r);
+}
+#endif
 
 struct Search {
   int best = -1;        // disparity of the minimum

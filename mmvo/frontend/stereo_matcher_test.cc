@@ -32,10 +32,15 @@ Outcome Match(double disparity) {
   return o;
 }
 
-TEST(StereoMatcher, IntegerDisparityIsExact) {
+// The cost minimum lands on the true whole-pixel disparity; the equiangular sub-pixel fit
+// then moves a match by at most a tenth of a pixel where the two neighbouring costs differ
+// (the parabola fit moved it less here, but locks sub-pixel disparities towards whole pixels
+// on rendered images, see docs/odometry.md).
+TEST(StereoMatcher, IntegerDisparityIsFoundWithinATenth) {
   const Outcome o = Match(17.0);
   EXPECT_GT(o.matches, o.features * 8 / 10) << o.matches << " of " << o.features;
-  EXPECT_LT(o.worst, 0.05);
+  EXPECT_LT(o.mean_abs_error, 0.02);
+  EXPECT_LT(o.worst, 0.1);
 }
 
 TEST(StereoMatcher, FractionalDisparityWithinATenthOfAPixel) {

@@ -18,6 +18,14 @@ ceres::Solver::Options QuietOptions(int iterations, ceres::LinearSolverType solv
   return options;
 }
 
+// The problems are built by this file from checked inputs; Ceres' own argument checks cost
+// more than the small motion-only problems take to solve.
+ceres::Problem::Options FastProblem() {
+  ceres::Problem::Options options;
+  options.disable_all_safety_checks = true;
+  return options;
+}
+
 double Threshold(const BundleAdjustmentOptions& o, const Measurement& m) {
   return m.u_right >= 0 ? o.chi2_stereo : o.chi2_mono;
 }
@@ -58,7 +66,7 @@ std::vector<bool> OptimizePose(const StereoRig& rig,
   if (observations.size() < 3) return inlier;
   for (int round = 0; round < o.pose_rounds; ++round) {
     PoseParameters pose = ToParameters(*cam_from_ref);
-    ceres::Problem problem;
+    ceres::Problem problem(FastProblem());
     for (size_t i = 0; i < observations.size(); ++i) {
       if (!inlier[i]) continue;
       problem.AddResidualBlock(
@@ -85,7 +93,7 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
   }
   std::vector<PoseParameters> poses;
   for (const Pose3& pose : bundle->cam_from_ref) poses.push_back(ToParameters(pose));
-  ceres::Problem problem;
+  ceres::Problem problem(FastProblem());
   for (const LocalBundle::Observation& obs : bundle->observations) {
     problem.AddResidualBlock(BundleCost(rig, obs.measurement, o.pixel_sigma_px),
                              new ceres::HuberLoss(std::sqrt(Threshold(o, obs.measurement))),

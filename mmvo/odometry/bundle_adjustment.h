@@ -11,12 +11,12 @@
 namespace mmvo {
 
 struct BundleAdjustmentOptions {
-  double pixel_sigma_px = 1.0;  // measurement noise of (u, v, u_right) [px]
+  double pixel_sigma_px = 0.7;  // measurement noise of (u, v, u_right) [px]
   double chi2_stereo = 7.815;   // 95 % of chi-square with 3 DoF: outlier above
   double chi2_mono = 5.991;     // 95 % of chi-square with 2 DoF: outlier above
   int pose_iterations = 10;     // Levenberg-Marquardt iterations per motion-only round
   int pose_rounds = 2;          // rounds of optimise, classify, drop outliers
-  int local_iterations = 8;     // Levenberg-Marquardt iterations of local BA
+  int local_iterations = 5;     // Levenberg-Marquardt iterations of local BA
   std::string Check() const;
 };
 
