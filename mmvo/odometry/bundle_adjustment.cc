@@ -32,20 +32,14 @@ double Threshold(const BundleAdjustmentOptions& o, const Measurement& m) {
 
 ceres::CostFunction* PoseCost(const StereoRig& rig, const PoseObservation& obs, double sigma) {
   if (obs.measurement.u_right >= 0) {
-    return new ceres::AutoDiffCostFunction<PoseOnlyError<3>, 3, 6>(
-        new PoseOnlyError<3>(rig, obs.measurement, sigma, obs.point_ref));
+    return new PoseOnlyCost<3>(rig, obs.measurement, sigma, obs.point_ref);
   }
-  return new ceres::AutoDiffCostFunction<PoseOnlyError<2>, 2, 6>(
-      new PoseOnlyError<2>(rig, obs.measurement, sigma, obs.point_ref));
+  return new PoseOnlyCost<2>(rig, obs.measurement, sigma, obs.point_ref);
 }
 
 ceres::CostFunction* BundleCost(const StereoRig& rig, const Measurement& m, double sigma) {
-  if (m.u_right >= 0) {
-    return new ceres::AutoDiffCostFunction<ReprojectionError<3>, 3, 6, 3>(
-        new ReprojectionError<3>(rig, m, sigma));
-  }
-  return new ceres::AutoDiffCostFunction<ReprojectionError<2>, 2, 6, 3>(
-      new ReprojectionError<2>(rig, m, sigma));
+  if (m.u_right >= 0) return new ReprojectionCost<3>(rig, m, sigma);
+  return new ReprojectionCost<2>(rig, m, sigma);
 }
 
 }  // namespace
@@ -67,6 +61,7 @@ std::vector<bool> OptimizePose(const StereoRig& rig,
   for (int round = 0; round < o.pose_rounds; ++round) {
     PoseParameters pose = ToParameters(*cam_from_ref);
     ceres::Problem problem(FastProblem());
+    problem.AddParameterBlock(pose.data(), 7, new PoseManifold);
     for (size_t i = 0; i < observations.size(); ++i) {
       if (!inlier[i]) continue;
       problem.AddResidualBlock(
@@ -94,15 +89,15 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
   std::vector<PoseParameters> poses;
   for (const Pose3& pose : bundle->cam_from_ref) poses.push_back(ToParameters(pose));
   ceres::Problem problem(FastProblem());
+  PoseManifold* manifold = new PoseManifold;  // shared by the pose blocks, owned by problem
+  for (PoseParameters& pose : poses) problem.AddParameterBlock(pose.data(), 7, manifold);
   for (const LocalBundle::Observation& obs : bundle->observations) {
     problem.AddResidualBlock(BundleCost(rig, obs.measurement, o.pixel_sigma_px),
                              new ceres::HuberLoss(std::sqrt(Threshold(o, obs.measurement))),
                              poses[obs.camera].data(), bundle->points_ref[obs.point].data());
   }
   for (size_t c = 0; c < poses.size(); ++c) {
-    if (bundle->fixed[c] && problem.HasParameterBlock(poses[c].data())) {
-      problem.SetParameterBlockConstant(poses[c].data());
-    }
+    if (bundle->fixed[c]) problem.SetParameterBlockConstant(poses[c].data());
   }
   if (problem.NumResidualBlocks() > 0) {
     ceres::Solver::Summary summary;

@@ -4,32 +4,125 @@
 #include <limits>
 
 namespace mmvo {
+namespace {
+
+Eigen::Quaterniond RotationOf(const double* pose) {
+  return Eigen::Quaterniond(pose[6], pose[3], pose[4], pose[5]);
+}
+
+// Exp of a rotation vector as a unit quaternion (first order below 1e-12 rad).
+Eigen::Quaterniond Exp(const Vec3& w) {
+  const double angle = w.norm();
+  if (angle < 1e-12)
+    return Eigen::Quaterniond(1, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle));
+}
+
+Mat3 Skew(const Vec3& v) {
+  Mat3 s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+}  // namespace
 
 PoseParameters ToParameters(const Pose3& cam_from_ref) {
-  const Eigen::AngleAxisd rotation(cam_from_ref.rotation());
-  const Vec3 angle_axis = rotation.axis() * rotation.angle();
   const Vec3 t = cam_from_ref.translation();
-  return {angle_axis.x(), angle_axis.y(), angle_axis.z(), t.x(), t.y(), t.z()};
+  const Eigen::Quaterniond q(cam_from_ref.rotation());
+  return {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
 }
 
 Pose3 FromParameters(const PoseParameters& p) {
   Pose3 pose = Pose3::Identity();
-  const Vec3 angle_axis(p[0], p[1], p[2]);
-  const double angle = angle_axis.norm();
-  if (angle > 0) pose.linear() = Eigen::AngleAxisd(angle, angle_axis / angle).toRotationMatrix();
-  pose.translation() = Vec3(p[3], p[4], p[5]);
+  pose.linear() = RotationOf(p.data()).normalized().toRotationMatrix();
+  pose.translation() = Vec3(p[0], p[1], p[2]);
   return pose;
 }
+
+bool PoseManifold::Plus(const double* x, const double* delta, double* x_plus_delta) const {
+  for (int i = 0; i < 3; ++i) x_plus_delta[i] = x[i] + delta[i];
+  const Eigen::Quaterniond q =
+      (Exp(Vec3(delta[3], delta[4], delta[5])) * RotationOf(x)).normalized();
+  x_plus_delta[3] = q.x(), x_plus_delta[4] = q.y(), x_plus_delta[5] = q.z();
+  x_plus_delta[6] = q.w();
+  return true;
+}
+
+bool PoseManifold::PlusJacobian(const double* /*x*/, double* jacobian) const {
+  Eigen::Map<Eigen::Matrix<double, 7, 6, Eigen::RowMajor>> j(jacobian);
+  j.setZero();
+  j.topRows<6>().setIdentity();
+  return true;
+}
+
+bool PoseManifold::Minus(const double* y, const double* x, double* y_minus_x) const {
+  for (int i = 0; i < 3; ++i) y_minus_x[i] = y[i] - x[i];
+  const Eigen::AngleAxisd difference(RotationOf(y) * RotationOf(x).conjugate());
+  const Vec3 w = difference.axis() * difference.angle();
+  y_minus_x[3] = w.x(), y_minus_x[4] = w.y(), y_minus_x[5] = w.z();
+  return true;
+}
+
+bool PoseManifold::MinusJacobian(const double* /*x*/, double* jacobian) const {
+  Eigen::Map<Eigen::Matrix<double, 6, 7, Eigen::RowMajor>> j(jacobian);
+  j.setZero();
+  j.leftCols<6>().setIdentity();
+  return true;
+}
+
+template <int N>
+bool ReprojectionCost<N>::Evaluate(double const* const* parameters, double* residuals,
+                                   double** jacobians) const {
+  const double* pose = parameters[0];
+  const Eigen::Map<const Vec3> point_ref(parameters[1]);
+  const Mat3 rotation = RotationOf(pose).toRotationMatrix();
+  const Vec3 rotated = rotation * point_ref;
+  const Vec3 p = rotated + Vec3(pose[0], pose[1], pose[2]);
+  if (p.z() <= 1e-6) return false;  // behind the camera: let the solver step back
+  const PinholeCamera& k = rig_.left;
+  const double inv_z = 1.0 / p.z();
+  const double u = k.fx * p.x() * inv_z + k.cx;
+  residuals[0] = (u - measurement_.pixel.x()) * inv_sigma_;
+  residuals[1] = (k.fy * p.y() * inv_z + k.cy - measurement_.pixel.y()) * inv_sigma_;
+  const double fx_baseline = k.fx * rig_.baseline_m;
+  if constexpr (N == 3) {
+    residuals[2] = (u - fx_baseline * inv_z - measurement_.u_right) * inv_sigma_;
+  }
+  if (!jacobians) return true;
+  // d residual / d p (the point in the camera), scaled by 1 / sigma.
+  Eigen::Matrix<double, N, 3> d_p;
+  const double inv_z2 = inv_z * inv_z;
+  d_p.row(0) << k.fx * inv_z, 0, -k.fx * p.x() * inv_z2;
+  d_p.row(1) << 0, k.fy * inv_z, -k.fy * p.y() * inv_z2;
+  if constexpr (N == 3) d_p.row(2) << k.fx * inv_z, 0, -(k.fx * p.x() - fx_baseline) * inv_z2;
+  d_p *= inv_sigma_;
+  if (jacobians[0]) {
+    // p = Exp(dw) R x + t + dt: dp/ddt = I, dp/ddw = -[R x]_x.
+    Eigen::Map<Eigen::Matrix<double, N, 7, Eigen::RowMajor>> j(jacobians[0]);
+    j.template leftCols<3>() = d_p;
+    j.template middleCols<3>(3) = -d_p * Skew(rotated);
+    j.col(6).setZero();
+  }
+  if (jacobians[1]) {
+    Eigen::Map<Eigen::Matrix<double, N, 3, Eigen::RowMajor>> j(jacobians[1]);
+    j = d_p * rotation;
+  }
+  return true;
+}
+
+template class ReprojectionCost<2>;
+template class ReprojectionCost<3>;
 
 double ObservationChi2(const StereoRig& rig, const Measurement& m, double sigma_px,
                        const Pose3& cam_from_ref, const Vec3& point_ref) {
   const PoseParameters pose = ToParameters(cam_from_ref);
+  const double* parameters[2] = {pose.data(), point_ref.data()};
   double residual[3] = {0, 0, 0};
   bool ok;
   if (m.u_right >= 0) {
-    ok = ReprojectionError<3>(rig, m, sigma_px)(pose.data(), point_ref.data(), residual);
+    ok = ReprojectionCost<3>(rig, m, sigma_px).Evaluate(parameters, residual, nullptr);
   } else {
-    ok = ReprojectionError<2>(rig, m, sigma_px)(pose.data(), point_ref.data(), residual);
+    ok = ReprojectionCost<2>(rig, m, sigma_px).Evaluate(parameters, residual, nullptr);
   }
   if (!ok) return std::numeric_limits<double>::infinity();
   return residual[0] * residual[0] + residual[1] * residual[1] + residual[2] * residual[2];

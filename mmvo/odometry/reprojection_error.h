@@ -1,9 +1,11 @@
-// Stereo and monocular reprojection residuals for Ceres, in units of the pixel sigma. A camera
-// pose is six numbers: the angle-axis rotation and the translation of cam_from_ref, so a point
-// p in the reference frame of the tracked rigid body lands at R p + t in the left camera.
+// Stereo and monocular reprojection residuals for Ceres, in units of the pixel sigma, with
+// analytic Jacobians. A camera pose is one block of seven numbers: the translation and the
+// unit quaternion (x, y, z, w) of cam_from_ref, so a point p of the tracked rigid body's
+// reference frame lands at R p + t in the left camera. PoseManifold updates it on the left,
+// t' = t + dt, R' = Exp(dw) R; the cost functions give their Jacobians in that tangent space.
 #pragma once
 
-#include <ceres/rotation.h>
+#include <ceres/ceres.h>
 
 #include <array>
 
@@ -11,61 +13,62 @@
 
 namespace mmvo {
 
-using PoseParameters = std::array<double, 6>;  // angle-axis (3) then translation (3) [m]
+using PoseParameters = std::array<double, 7>;  // translation [m] (3), quaternion x y z w (4)
 
 PoseParameters ToParameters(const Pose3& cam_from_ref);
 Pose3 FromParameters(const PoseParameters& parameters);
 
-// The measured (u, v) and, for N = 3, right u of one observation [px].
-struct Measurement {
-  Vec2 pixel;
-  double u_right = -1;
+// The tangent space of a pose block: (dt, dw), 6 numbers. PlusJacobian is [I6; 0] by
+// construction: the cost functions below return their tangent-space Jacobian in the first six
+// columns of the ambient one (the last column zero), as VINS-Mono and OKVIS do.
+class PoseManifold : public ceres::Manifold {
+ public:
+  int AmbientSize() const override { return 7; }
+  int TangentSize() const override { return 6; }
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override;
+  bool PlusJacobian(const double* x, double* jacobian) const override;
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override;
+  bool MinusJacobian(const double* x, double* jacobian) const override;
 };
 
-// Residuals (u, v[, u_right]) of `point_ref` seen from `pose`, minus the measurement, / sigma.
+// The measured (u, v) and, for stereo, right u of one observation [px].
+struct Measurement {
+  Vec2 pixel;
+  double u_right = -1;  // negative: monocular
+};
+
+// Residual (u, v[, u_right]) minus the measurement, over sigma, of a point seen from a pose.
 template <int N>
-struct ReprojectionError {
+class ReprojectionCost : public ceres::SizedCostFunction<N, 7, 3> {
+ public:
   static_assert(N == 2 || N == 3, "mono (u, v) or stereo (u, v, u_right)");
-  ReprojectionError(const StereoRig& rig, const Measurement& m, double sigma_px)
-      : fx(rig.left.fx),
-        fy(rig.left.fy),
-        cx(rig.left.cx),
-        cy(rig.left.cy),
-        fx_baseline(rig.left.fx * rig.baseline_m),
-        measured{m.pixel.x(), m.pixel.y(), m.u_right},
-        inv_sigma(1.0 / sigma_px) {}
+  ReprojectionCost(const StereoRig& rig, const Measurement& m, double sigma_px)
+      : rig_(rig), measurement_(m), inv_sigma_(1.0 / sigma_px) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
 
-  template <typename T>
-  bool operator()(const T* pose, const T* point_ref, T* residual) const {
-    T p[3];
-    ceres::AngleAxisRotatePoint(pose, point_ref, p);
-    p[0] += pose[3], p[1] += pose[4], p[2] += pose[5];
-    if (p[2] <= T(1e-6)) return false;  // behind the camera: let the solver step back
-    const T inv_z = T(1.0) / p[2];
-    const T u = fx * p[0] * inv_z + cx;
-    residual[0] = (u - measured[0]) * inv_sigma;
-    residual[1] = (fy * p[1] * inv_z + cy - measured[1]) * inv_sigma;
-    if constexpr (N == 3) residual[2] = (u - fx_baseline * inv_z - measured[2]) * inv_sigma;
-    return true;
-  }
-
-  double fx, fy, cx, cy, fx_baseline;
-  std::array<double, 3> measured;
-  double inv_sigma;
+ private:
+  StereoRig rig_;
+  Measurement measurement_;
+  double inv_sigma_;
 };
 
 // The same with the point held fixed (motion-only bundle adjustment).
 template <int N>
-struct PoseOnlyError {
-  PoseOnlyError(const StereoRig& rig, const Measurement& m, double sigma_px, const Vec3& point)
-      : error(rig, m, sigma_px), point_ref(point) {}
-  template <typename T>
-  bool operator()(const T* pose, T* residual) const {
-    const T p[3] = {T(point_ref.x()), T(point_ref.y()), T(point_ref.z())};
-    return error(pose, p, residual);
+class PoseOnlyCost : public ceres::SizedCostFunction<N, 7> {
+ public:
+  PoseOnlyCost(const StereoRig& rig, const Measurement& m, double sigma_px, const Vec3& point)
+      : full_(rig, m, sigma_px), point_ref_(point) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* both[2] = {parameters[0], point_ref_.data()};
+    double* pose_jacobian[2] = {jacobians ? jacobians[0] : nullptr, nullptr};
+    return full_.Evaluate(both, residuals, jacobians ? pose_jacobian : nullptr);
   }
-  ReprojectionError<N> error;
-  Vec3 point_ref;
+
+ private:
+  ReprojectionCost<N> full_;
+  Vec3 point_ref_;
 };
 
 // Squared normalised residual (chi-square value) of one observation; infinite behind the camera.
