@@ -1,5 +1,6 @@
 #include "mmvo/odometry/stereo_odometry.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -113,6 +114,56 @@ void StereoOdometry::Restart(const StereoFrame& frame, const Pose3& ref_from_cam
   result->initialised = true;
 }
 
+std::vector<TrackedFeature> StereoOdometry::RefinePose(const Matches& matches,
+                                                       const StereoFrame& frame,
+                                                       Pose3* cam_from_ref, TrackResult* result) {
+  std::vector<PoseObservation> observations;
+  for (size_t i = 0; i < matches.features.size(); ++i) {
+    const FrameFeature& f = frame.features[matches.features[i]];
+    observations.push_back(
+        {map_.points().at(matches.point_ids[i]).position_ref, {f.pixel, f.u_right}});
+  }
+  const std::vector<bool> inlier =
+      OptimizePose(rig_, observations, options_.adjustment, cam_from_ref);
+  // Point ids grow without bound over a run, so look them up in a sorted list.
+  std::vector<int> observed_by_last;
+  for (const KeyFrameObservation& obs : map_.last_keyframe().observations) {
+    observed_by_last.push_back(obs.point);
+  }
+  std::sort(observed_by_last.begin(), observed_by_last.end());
+  std::vector<TrackedFeature> tracked;
+  for (size_t i = 0; i < inlier.size(); ++i) {
+    if (!inlier[i]) continue;
+    const int id = matches.point_ids[i];
+    tracked.push_back({matches.features[i], id});
+    result->inlier_features.push_back(matches.features[i]);
+    map_.mutable_points().at(id).found++;
+    if (std::binary_search(observed_by_last.begin(), observed_by_last.end(), id)) {
+      ++result->matched_last_keyframe;
+    }
+  }
+  result->inliers = int(tracked.size());
+  return tracked;
+}
+
+void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
+                            const std::vector<TrackedFeature>& tracked,
+                            const std::vector<uint8_t>& usable, TrackResult* result) {
+  ++frames_since_keyframe_;
+  result->keyframe = frames_since_keyframe_ >= options_.keyframe_interval ||
+                     result->matched_last_keyframe < options_.keyframe_min_matches;
+  result->ref_from_cam = cam_from_ref.inverse();
+  if (result->keyframe) {
+    const auto start = std::chrono::steady_clock::now();
+    map_.AddKeyFrame(frame, cam_from_ref, tracked, usable);
+    result->ref_from_cam = map_.Optimize(rig_, options_.adjustment).inverse();
+    frames_since_keyframe_ = 0;
+    result->timings.keyframe_ms = MsSince(start);
+  }
+  velocity_ = last_ref_from_cam_.inverse() * result->ref_from_cam;
+  last_ref_from_cam_ = result->ref_from_cam;
+}
+
 TrackResult StereoOdometry::Track(const StereoFrame& frame,
                                   const std::vector<uint8_t>* usable_feature) {
   const std::vector<uint8_t> all(frame.features.size(), 1);
@@ -132,12 +183,6 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     Restart(frame, predicted_ref_from_cam, usable, &result);
     return result;
   }
-  auto start = std::chrono::steady_clock::now();
-  const Matches matches =
-      MatchLocalMap(frame, predicted_ref_from_cam.inverse(), usable, &result.visible_points);
-  result.matches = int(matches.features.size());
-  result.timings.match_ms = MsSince(start);
-
   auto lose = [&](const std::string& reason) {
     // Chain a fresh map onto the predicted pose: the trajectory continues, with the error of
     // one predicted step.
@@ -146,59 +191,25 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     result.loss_reason = reason;
     return result;
   };
+  auto start = std::chrono::steady_clock::now();
+  const Matches matches =
+      MatchLocalMap(frame, predicted_ref_from_cam.inverse(), usable, &result.visible_points);
+  result.matches = int(matches.features.size());
+  result.timings.match_ms = MsSince(start);
   if (result.matches < options_.min_inliers) {
     return lose("only " + std::to_string(result.matches) + " map points matched");
   }
-
   start = std::chrono::steady_clock::now();
   Pose3 cam_from_ref =
       RobustStart(matches, frame, predicted_ref_from_cam.inverse(), &result.pnp_inliers);
   result.timings.pnp_ms = MsSince(start);
-
   start = std::chrono::steady_clock::now();
-  std::vector<PoseObservation> observations;
-  for (size_t i = 0; i < matches.features.size(); ++i) {
-    const FrameFeature& f = frame.features[matches.features[i]];
-    observations.push_back(
-        {map_.points().at(matches.point_ids[i]).position_ref, {f.pixel, f.u_right}});
-  }
-  const std::vector<bool> inlier =
-      OptimizePose(rig_, observations, options_.adjustment, &cam_from_ref);
+  const std::vector<TrackedFeature> tracked = RefinePose(matches, frame, &cam_from_ref, &result);
   result.timings.pose_ms = MsSince(start);
-
-  std::vector<TrackedFeature> tracked;
-  std::vector<uint8_t> observed_by_last(0);
-  for (const KeyFrameObservation& obs : map_.last_keyframe().observations) {
-    if (obs.point >= int(observed_by_last.size())) observed_by_last.resize(obs.point + 1, 0);
-    observed_by_last[obs.point] = 1;
-  }
-  for (size_t i = 0; i < inlier.size(); ++i) {
-    if (!inlier[i]) continue;
-    const int id = matches.point_ids[i];
-    tracked.push_back({matches.features[i], id});
-    result.inlier_features.push_back(matches.features[i]);
-    map_.mutable_points().at(id).found++;
-    if (id < int(observed_by_last.size()) && observed_by_last[id]) ++result.matched_last_keyframe;
-  }
-  result.inliers = int(tracked.size());
   if (result.inliers < options_.min_inliers) {
     return lose("only " + std::to_string(result.inliers) + " pose inliers");
   }
-
-  const Pose3 ref_from_cam = cam_from_ref.inverse();
-  ++frames_since_keyframe_;
-  result.keyframe = frames_since_keyframe_ >= options_.keyframe_interval ||
-                    result.matched_last_keyframe < options_.keyframe_min_matches;
-  result.ref_from_cam = ref_from_cam;
-  if (result.keyframe) {
-    start = std::chrono::steady_clock::now();
-    map_.AddKeyFrame(frame, cam_from_ref, tracked, usable);
-    result.ref_from_cam = map_.Optimize(rig_, options_.adjustment).inverse();
-    frames_since_keyframe_ = 0;
-    result.timings.keyframe_ms = MsSince(start);
-  }
-  velocity_ = last_ref_from_cam_.inverse() * result.ref_from_cam;
-  last_ref_from_cam_ = result.ref_from_cam;
+  Accept(frame, cam_from_ref, tracked, usable, &result);
   return result;
 }
 

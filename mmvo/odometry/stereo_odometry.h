@@ -64,6 +64,13 @@ class StereoOdometry {
                         const std::vector<uint8_t>& usable, int* visible);
   Pose3 RobustStart(const Matches& matches, const StereoFrame& frame, const Pose3& predicted,
                     int* pnp_inliers) const;
+  // Motion-only BA from *cam_from_ref; returns the inliers and counts them into result.
+  std::vector<TrackedFeature> RefinePose(const Matches& matches, const StereoFrame& frame,
+                                         Pose3* cam_from_ref, TrackResult* result);
+  // Key-frame decision (and local BA), then the motion model update.
+  void Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
+              const std::vector<TrackedFeature>& tracked, const std::vector<uint8_t>& usable,
+              TrackResult* result);
   void Restart(const StereoFrame& frame, const Pose3& ref_from_cam,
                const std::vector<uint8_t>& usable, TrackResult* result);
 
