@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "mmvo/io/image.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -198,6 +200,31 @@ TEST(Cli, RunPrintsItsConfigAndExplainsEveryFlag) {
     EXPECT_NE(bench.output.find(flag), std::string::npos) << flag;
   }
   EXPECT_EQ(RunMmvo("run --mode multi " + ShortDataset().string() + " -o /tmp/x").status, 2);
+}
+
+// Two black frames in the middle (a covered lens): the run reports the loss in run.json, keeps
+// a pose for every frame and tracks again afterwards.
+TEST(Cli, RunRecordsATrackingLossAndCarriesOn) {
+  const fs::path folder = fs::temp_directory_path() / "mmvo_cli_run_blind";
+  fs::remove_all(folder);
+  fs::copy(ShortDataset(), folder, fs::copy_options::recursive);
+  for (const char* camera : {"image_0", "image_1"}) {
+    for (const char* frame : {"000005.png", "000006.png"}) {
+      mmvo::WritePng(folder / camera / frame, mmvo::Image8(672, 376));  // all black
+    }
+  }
+  const fs::path estimate = fs::temp_directory_path() / "mmvo_cli_est_blind";
+  fs::remove_all(estimate);
+  const Result r = RunMmvo("run " + folder.string() + " -o " + estimate.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream run_json(estimate / "run.json");
+  const std::string json((std::istreambuf_iterator<char>(run_json)), {});
+  EXPECT_NE(json.find("\"frame\": 5"), std::string::npos)
+      << json.substr(json.find("tracking_losses"));
+  std::ifstream cam0(estimate / "cam0.tum");
+  int lines = 0;
+  for (std::string line; std::getline(cam0, line);) ++lines;
+  EXPECT_EQ(lines, 12);
 }
 
 }  // namespace
