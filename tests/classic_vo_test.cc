@@ -1,7 +1,8 @@
 // Classic stereo VO end to end: simulate a static scenario, run `mmvo run --mode classic`'s
 // library code on the written folder, and judge it with `mmvo eval`'s. Gate (label gate):
 // shortened scenarios; paper (label paper): the whole of sequences I and II. The bounds are
-// issue 4's acceptance: robot position RMSE <= 0.05 m, rotation RMSE <= 0.5 deg.
+// issue 4's acceptance: robot position RMSE <= 0.05 m, rotation RMSE <= 0.5 deg; and drift
+// (final position error over distance) <= 0.5 %.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -16,6 +17,9 @@ namespace {
 
 constexpr double kMaxPositionRmseM = 0.05;
 constexpr double kMaxRotationRmseDeg = 0.5;
+// Not in the issue: a regression guard that also bites on the short gate paths, where 0.05 m
+// is far away (measured: 0.02 % and 0.07 % on the gates, 0.10 % and 0.27 % on I and II).
+constexpr double kMaxDriftPercent = 0.5;
 
 struct Outcome {
   Evaluation evaluation;
@@ -52,6 +56,9 @@ void ExpectWithinBounds(const Outcome& o) {
       << "robot rotation RMSE " << robot.rmse_rotation_deg << " deg exceeds the bound "
       << kMaxRotationRmseDeg << " deg by " << robot.rmse_rotation_deg - kMaxRotationRmseDeg
       << " deg";
+  EXPECT_LE(robot.drift_percent, kMaxDriftPercent)
+      << "robot drift " << robot.drift_percent << " % of the distance exceeds the bound "
+      << kMaxDriftPercent << " % by " << robot.drift_percent - kMaxDriftPercent << " %";
 }
 
 // 8.4 m with a left turn at a weakly textured (plaster) corner.
