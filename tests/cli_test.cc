@@ -219,12 +219,30 @@ TEST(Cli, RunRecordsATrackingLossAndCarriesOn) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream run_json(estimate / "run.json");
   const std::string json((std::istreambuf_iterator<char>(run_json)), {});
-  EXPECT_NE(json.find("\"frame\": 5"), std::string::npos)
-      << json.substr(json.find("tracking_losses"));
+  const std::string losses = json.substr(json.find("tracking_losses"));
+  EXPECT_NE(losses.find("\"frame\": 5"), std::string::npos) << losses;
+  EXPECT_EQ(losses.find("\"frame\"", losses.find("\"frame\"") + 1), std::string::npos)
+      << "exactly one loss: the second blank frame restarts without a new report\n"
+      << losses;
   std::ifstream cam0(estimate / "cam0.tum");
   int lines = 0;
   for (std::string line; std::getline(cam0, line);) ++lines;
   EXPECT_EQ(lines, 12);
+}
+
+TEST(Cli, RunRefusesToReplaceTheDatasetOrAForeignFolder) {
+  const fs::path dataset = ShortDataset();
+  Result r = RunMmvo("run " + dataset.string() + " -o " + dataset.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("contains the dataset"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dataset / "calib.txt"));
+  const fs::path foreign = fs::temp_directory_path() / "mmvo_cli_foreign";
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "keep me\n";
+  r = RunMmvo("run " + dataset.string() + " -o " + foreign.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("is not an estimate folder"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(foreign / "notes.txt"));
 }
 
 }  // namespace

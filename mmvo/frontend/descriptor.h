@@ -27,7 +27,8 @@ class BriefExtractor {
   static constexpr int kRadius = 11;
 
   BriefExtractor();
-  // One descriptor per feature; every feature must be at least kRadius + 1 px from the border.
+  // One descriptor per feature; every feature's whole pixel must be at least kRadius px from the
+  // border.
   std::vector<Descriptor> Compute(const Image8& image, const std::vector<Feature>& features) const;
 
  private:

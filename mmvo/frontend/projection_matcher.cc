@@ -15,8 +15,12 @@ std::string ProjectionMatchOptions::Check() const {
 
 std::vector<int> MatchByProjection(const StereoFrame& frame,
                                    const std::vector<ProjectedPoint>& points,
-                                   const ProjectionMatchOptions& o) {
+                                   const ProjectionMatchOptions& o,
+                                   const std::vector<uint8_t>* usable) {
   if (std::string e = o.Check(); !e.empty()) throw std::invalid_argument("matching: " + e);
+  if (usable && usable->size() != frame.features.size()) {
+    throw std::invalid_argument("MatchByProjection: one usable flag per feature expected");
+  }
   std::vector<int> match(points.size(), -1);
   std::vector<int> owner(frame.features.size(), -1);  // point holding each feature
   std::vector<int> owner_distance(frame.features.size(), INT_MAX);
@@ -25,6 +29,7 @@ std::vector<int> MatchByProjection(const StereoFrame& frame,
     frame.grid.Query(points[p].pixel, o.radius_px, frame.features, &candidates);
     int best = -1, best_distance = INT_MAX, second_distance = INT_MAX;
     for (int i : candidates) {
+      if (usable && !(*usable)[i]) continue;
       const FrameFeature& f = frame.features[i];
       if (points[p].u_right >= 0 && f.HasStereo() &&
           std::abs(f.u_right - points[p].u_right) > o.radius_px) {

@@ -24,9 +24,11 @@ struct ProjectedPoint {
 };
 
 // For each projected point, the index of its matched feature or -1. A feature claimed by
-// several points goes to the one with the smallest descriptor distance.
+// several points goes to the one with the smallest descriptor distance. With `usable` (one
+// flag per feature), only flagged features are candidates.
 std::vector<int> MatchByProjection(const StereoFrame& frame,
                                    const std::vector<ProjectedPoint>& points,
-                                   const ProjectionMatchOptions& options);
+                                   const ProjectionMatchOptions& options,
+                                   const std::vector<uint8_t>* usable = nullptr);
 
 }  // namespace mmvo

@@ -26,6 +26,11 @@ ceres::Problem::Options FastProblem() {
   return options;
 }
 
+// The residuals' own test (reprojection_error.cc): a point must lie in front of the camera.
+bool InFront(const Pose3& cam_from_ref, const Vec3& point_ref) {
+  return (cam_from_ref * point_ref).z() > 1e-6;
+}
+
 double Threshold(const BundleAdjustmentOptions& o, const Measurement& m) {
   return m.u_right >= 0 ? o.chi2_stereo : o.chi2_mono;
 }
@@ -63,6 +68,8 @@ std::vector<bool> OptimizePose(const StereoRig& rig,
     ceres::Problem problem(FastProblem());
     problem.AddParameterBlock(pose.data(), 7, new PoseManifold);
     for (size_t i = 0; i < observations.size(); ++i) {
+      // A point behind the start pose has no residual there, and Ceres would refuse to start.
+      if (inlier[i] && !InFront(*cam_from_ref, observations[i].point_ref)) inlier[i] = false;
       if (!inlier[i]) continue;
       problem.AddResidualBlock(
           PoseCost(rig, observations[i], o.pixel_sigma_px),
@@ -71,7 +78,7 @@ std::vector<bool> OptimizePose(const StereoRig& rig,
     if (problem.NumResidualBlocks() < 3) break;
     ceres::Solver::Summary summary;
     ceres::Solve(QuietOptions(o.pose_iterations, ceres::DENSE_QR), &problem, &summary);
-    *cam_from_ref = FromParameters(pose);
+    if (summary.IsSolutionUsable()) *cam_from_ref = FromParameters(pose);
     for (size_t i = 0; i < observations.size(); ++i) {
       const PoseObservation& obs = observations[i];
       inlier[i] = ObservationChi2(rig, obs.measurement, o.pixel_sigma_px, *cam_from_ref,
@@ -91,7 +98,10 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
   ceres::Problem problem(FastProblem());
   PoseManifold* manifold = new PoseManifold;  // shared by the pose blocks, owned by problem
   for (PoseParameters& pose : poses) problem.AddParameterBlock(pose.data(), 7, manifold);
+  const std::vector<Vec3> start_points = bundle->points_ref;
   for (const LocalBundle::Observation& obs : bundle->observations) {
+    // Points behind a camera at the start stay out (and come out as outliers below).
+    if (!InFront(bundle->cam_from_ref[obs.camera], bundle->points_ref[obs.point])) continue;
     problem.AddResidualBlock(BundleCost(rig, obs.measurement, o.pixel_sigma_px),
                              new ceres::HuberLoss(std::sqrt(Threshold(o, obs.measurement))),
                              poses[obs.camera].data(), bundle->points_ref[obs.point].data());
@@ -102,8 +112,12 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
   if (problem.NumResidualBlocks() > 0) {
     ceres::Solver::Summary summary;
     ceres::Solve(QuietOptions(o.local_iterations, ceres::DENSE_SCHUR), &problem, &summary);
+    if (summary.IsSolutionUsable()) {
+      for (size_t c = 0; c < poses.size(); ++c) bundle->cam_from_ref[c] = FromParameters(poses[c]);
+    } else {
+      bundle->points_ref = start_points;  // keep the bundle as it came
+    }
   }
-  for (size_t c = 0; c < poses.size(); ++c) bundle->cam_from_ref[c] = FromParameters(poses[c]);
   std::vector<bool> inlier(bundle->observations.size());
   for (size_t i = 0; i < inlier.size(); ++i) {
     const LocalBundle::Observation& obs = bundle->observations[i];

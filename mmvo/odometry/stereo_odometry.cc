@@ -67,10 +67,10 @@ StereoOdometry::Matches StereoOdometry::MatchLocalMap(const StereoFrame& frame,
   auto run = [&](double radius) {
     ProjectionMatchOptions match = options_.match;
     match.radius_px = radius;
-    const std::vector<int> found = MatchByProjection(frame, projected, match);
+    const std::vector<int> found = MatchByProjection(frame, projected, match, &usable);
     Matches m;
     for (size_t i = 0; i < found.size(); ++i) {
-      if (found[i] < 0 || !usable[found[i]]) continue;
+      if (found[i] < 0) continue;
       m.point_ids.push_back(ids[i]);
       m.features.push_back(found[i]);
     }
@@ -107,6 +107,7 @@ void StereoOdometry::Restart(const StereoFrame& frame, const Pose3& ref_from_cam
   map_.Clear();
   map_.AddKeyFrame(frame, ref_from_cam.inverse(), {}, usable);
   started_ = true;
+  restarted_blind_ = int(map_.points().size()) < options_.min_inliers;
   frames_since_keyframe_ = 0;
   last_ref_from_cam_ = ref_from_cam;
   result->ref_from_cam = ref_from_cam;
@@ -177,7 +178,7 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     return result;
   }
   const Pose3 predicted_ref_from_cam = last_ref_from_cam_ * velocity_;
-  if (int(map_.points().size()) < options_.min_inliers) {
+  if (restarted_blind_) {
     // The last restart found too few points (a blank view): start again from this frame at
     // the predicted pose; the loss was already reported.
     Restart(frame, predicted_ref_from_cam, usable, &result);

@@ -78,6 +78,7 @@ class StereoOdometry {
   OdometryOptions options_;
   LocalMap map_;
   bool started_ = false;
+  bool restarted_blind_ = false;  // the last restart found too few points to track against
   Pose3 last_ref_from_cam_ = Pose3::Identity();
   Pose3 velocity_ = Pose3::Identity();  // last_cam_from_cam over the previous frame step
   int frames_since_keyframe_ = 0;

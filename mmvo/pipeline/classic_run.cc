@@ -1,5 +1,6 @@
 #include "mmvo/pipeline/classic_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <stdexcept>
@@ -37,6 +38,25 @@ void WriteJson(const std::filesystem::path& path, const nlohmann::json& json) {
   out << json.dump(2) << "\n";
   out.flush();
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+// The output replaces what is there on success, so it must not be the dataset (or hold it),
+// nor any folder that is not an earlier estimate.
+void CheckOutputFolder(const std::filesystem::path& dataset, const std::filesystem::path& output) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(output)) return;
+  const fs::path out = fs::canonical(output), data = fs::canonical(dataset);
+  const auto [end, _] = std::mismatch(out.begin(), out.end(), data.begin(), data.end());
+  if (end == out.end()) {
+    throw std::invalid_argument(output.string() + ": is or contains the dataset " +
+                                dataset.string() + "; choose another output folder");
+  }
+  const bool estimate = fs::exists(output / "cam0.tum") || fs::exists(output / "run.json");
+  if (!fs::is_directory(output) || (!fs::is_empty(output) && !estimate)) {
+    throw std::invalid_argument(output.string() +
+                                ": exists and is not an estimate folder (no cam0.tum or "
+                                "run.json); remove it or choose another output folder");
+  }
 }
 
 }  // namespace
@@ -82,10 +102,12 @@ ClassicRunSummary RunClassic(const StereoSequence& sequence, const std::filesyst
   if (std::string e = options.Check(); !e.empty()) {
     throw std::invalid_argument("run options: " + e);
   }
+  if (request.max_frames == 0) throw std::invalid_argument("RunClassic: max_frames must not be 0");
   const int frames =
       request.max_frames < 0 ? sequence.size() : std::min(request.max_frames, sequence.size());
   std::optional<AtomicDirectory> folder;
   if (request.write) {
+    CheckOutputFolder(sequence.folder(), output);
     folder.emplace(output);
     std::filesystem::create_directories(folder->staging() / "labels");
     std::filesystem::create_directories(folder->staging() / "objects");

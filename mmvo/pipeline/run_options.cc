@@ -79,7 +79,10 @@ struct Leaf {
 void Flatten(const std::filesystem::path& path, const YAML::Node& node, const std::string& prefix,
              std::map<std::string, Leaf>* leaves) {
   for (const auto& entry : node) {
-    const std::string key = prefix + entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw InputError(Where(path, entry.first.Mark()) + ": expected an option name as key");
+    }
+    const std::string key = prefix + entry.first.Scalar();
     if (entry.second.IsMap()) {
       Flatten(path, entry.second, key + ".", leaves);
     } else if (entry.second.IsScalar()) {
@@ -162,7 +165,16 @@ void LoadRunOptions(const std::filesystem::path& path, RunOptions* options) {
     }
   }
   if (std::string e = options->Check(); !e.empty()) {
-    throw InputError(path.string() + ": invalid options: " + e);
+    // Point at the line of the option the message names, when the file sets it.
+    std::string where = path.string();
+    for (const auto& [key, leaf] : leaves) {
+      const std::string name = key.substr(key.rfind('.') + 1);
+      if (e.find(name) != std::string::npos) {
+        where = Where(path, leaf.key_mark) + ": key '" + key + "'";
+        break;
+      }
+    }
+    throw InputError(where + ": invalid options: " + e);
   }
 }
 

@@ -58,7 +58,12 @@ TEST(RunOptions, ErrorsNameFileLineAndKey) {
   EXPECT_THAT(LoadError("odometry:\n  pnp: [1, 2]\n"),
               ::testing::HasSubstr(":2:8: key 'odometry.pnp': expected a number or a map"));
   EXPECT_THAT(LoadError("odometry:\n  keyframe_interval: 0\n"),
-              ::testing::HasSubstr("invalid options: odometry.keyframe_interval must be >= 1"));
+              ::testing::HasSubstr(":2:3: key 'odometry.keyframe_interval': invalid options: "
+                                   "odometry.keyframe_interval must be >= 1"));
+  EXPECT_THAT(LoadError("odometry:\n  map:\n    window_keyframes: 1\n"),
+              ::testing::HasSubstr(":3:5: key 'odometry.map.window_keyframes': invalid options"));
+  EXPECT_THAT(LoadError("odometry:\n  [a, b]: 1\n"),
+              ::testing::HasSubstr(":2:3: expected an option name as key"));
   EXPECT_THAT(LoadError("odometry: {\n"), ::testing::HasSubstr("mmvo_run_options.yaml:"));
   EXPECT_EQ(LoadError(""), "") << "an empty file changes nothing";
   RunOptions options;

@@ -20,6 +20,13 @@ StereoSequence::StereoSequence(std::filesystem::path folder) : folder_(std::move
   if (times_.empty()) throw InputError((folder_ / "times.txt").string() + ": no frames");
   const Image8 first = ReadPng8(ImagePath(folder_, 0, 0));
   rig_ = ReadKittiCalib(folder_ / "calib.txt", first.width, first.height);
+  if (std::string e = rig_.left.Check(); !e.empty()) {
+    throw InputError((folder_ / "calib.txt").string() + ": P0: " + e);
+  }
+  if (!(rig_.baseline_m > 0)) {
+    throw InputError((folder_ / "calib.txt").string() +
+                     ": P1[0][3] must be -fx * baseline with a baseline > 0 (right camera at +x)");
+  }
   for (int frame : {0, size() - 1}) {
     for (int camera : {0, 1}) {
       if (!std::filesystem::exists(ImagePath(folder_, camera, frame))) {

@@ -9,8 +9,9 @@
 namespace mmvo {
 namespace {
 
-// A two-frame KITTI-style folder with blank images.
-std::filesystem::path MakeFolder(const std::string& name, bool with_start_pose) {
+// A two-frame KITTI-style folder with blank 64 x 48 images.
+std::filesystem::path MakeFolder(const std::string& name, bool with_start_pose,
+                                 double baseline_m = 0.12) {
   const auto root = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(root);
   for (const char* camera : {"image_0", "image_1"}) {
@@ -18,6 +19,8 @@ std::filesystem::path MakeFolder(const std::string& name, bool with_start_pose) 
     for (int i = 0; i < 2; ++i) WritePng(root / camera / FrameFileName(i, ".png"), Image8(64, 48));
   }
   StereoRig rig;
+  rig.left.width = 64, rig.left.height = 48, rig.left.cx = 32, rig.left.cy = 24;
+  rig.baseline_m = baseline_m;
   WriteKittiCalib(root / "calib.txt", rig);
   WriteTimes(root / "times.txt", {0.0, 0.1});
   Pose3 start = Pose3::Identity();
@@ -52,6 +55,8 @@ TEST(StereoSequence, MissingOrWrongPartsAreInputErrors) {
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("expected 64x48")));
   std::filesystem::remove(root / "calib.txt");
   EXPECT_THROW(StereoSequence{root}, InputError);
+  EXPECT_THAT([] { StereoSequence s(MakeFolder("mmvo_sequence_bad", false, -0.12)); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("baseline > 0")));
   EXPECT_THROW(StereoSequence{"/nonexistent/folder"}, InputError);
 }
 

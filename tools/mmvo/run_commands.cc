@@ -102,8 +102,9 @@ int RunBenchRun(const BenchRunFlags& f) {
   nlohmann::json json;
   json["frames"] = summary.frames;
   json["fps"] = 1000.0 * frames / summary.times.ProcessingMs();
-  json["fps_with_reading"] =
-      1000.0 * frames / (summary.times.ProcessingMs() + summary.times.total_ms.at("read"));
+  const auto read = summary.times.total_ms.find("read");
+  const double read_ms = read == summary.times.total_ms.end() ? 0.0 : read->second;
+  json["fps_with_reading"] = 1000.0 * frames / (summary.times.ProcessingMs() + read_ms);
   std::printf("%-10s %8s\n", "stage", "ms/frame");
   for (const auto& [stage, ms] : summary.times.total_ms) {
     json["ms_per_stage"][stage] = ms / frames;
