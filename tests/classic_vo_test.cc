@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <opencv2/core.hpp>
 
 #include "mmvo/eval/evaluate.h"
 #include "mmvo/pipeline/classic_run.h"
@@ -69,6 +71,30 @@ TEST(Gate, ShortenedSequenceOneWithItsTurn) {
 // The first 15 s (6 m) of sequence II.
 TEST(Gate, StartOfSequenceTwo) {
   ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq2_s_shaped_static.yaml", 450));
+}
+
+// Same estimate bytes whatever the number of OpenCV threads (FAST and the blur may use
+// several; Ceres and USAC run on one), and run after run.
+TEST(Gate, SameTrajectoryWithOneOrTwoOpenCvThreads) {
+  const sim::Scenario scenario = sim::LoadScenario("tests/data/scenarios/gate_l_turn_static.yaml");
+  const std::filesystem::path root = std::filesystem::path(MMVO_TEST_OUTPUT) / "threads";
+  std::filesystem::create_directories(root);
+  sim::SimulateOptions simulate;
+  simulate.max_frames = 120;
+  sim::Simulate(scenario, root / "dataset", simulate);
+  const StereoSequence sequence(root / "dataset");
+  auto run = [&](int threads, const char* name) {
+    const int before = cv::getNumThreads();
+    cv::setNumThreads(threads);
+    RunClassic(sequence, root / name, RunOptions{}, {});
+    cv::setNumThreads(before);
+    std::ifstream in(root / name / "cam0.tum");
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string one = run(1, "one"), two = run(2, "two"), again = run(2, "again");
+  ASSERT_FALSE(one.empty());
+  EXPECT_EQ(one, two) << "cam0.tum differs between one and two OpenCV threads";
+  EXPECT_EQ(two, again) << "cam0.tum differs between two identical runs";
 }
 
 TEST(Paper, SequenceOne) {
