@@ -15,6 +15,7 @@ std::string LocalMapOptions::Check() const {
   }
   if (!(min_found_ratio >= 0 && min_found_ratio <= 1)) return "min_found_ratio must be in [0, 1]";
   if (min_visible_for_ratio < 1) return "min_visible_for_ratio must be >= 1";
+  if (max_fixed_observations < 0) return "max_fixed_observations must be >= 0";
   return "";
 }
 
@@ -80,14 +81,23 @@ Pose3 LocalMap::Optimize(const StereoRig& rig, const BundleAdjustmentOptions& op
     }
   }
   std::vector<std::vector<int>> slot(count);  // observation -> bundle observation, or -1
+  std::vector<int> fixed_used(bundle.points_ref.size(), 0);
+  const int fixed_cap = options_.max_fixed_observations;
   for (int c = 0; c < count; ++c) {
     bundle.cam_from_ref.push_back(keyframes_[c].cam_from_ref);
     // The oldest pose holds the gauge while the map is younger than the window.
-    bundle.fixed.push_back(c < first_free || c == 0);
+    const bool fixed = c < first_free || c == 0;
+    bundle.fixed.push_back(fixed);
     for (const KeyFrameObservation& obs : keyframes_[c].observations) {
       const auto it = bundle_index.find(obs.point);
-      slot[c].push_back(it == bundle_index.end() ? -1 : int(bundle.observations.size()));
-      if (it != bundle_index.end()) bundle.observations.push_back({c, it->second, obs.measurement});
+      // Of the fixed key frames, the oldest few per point anchor it (the longest baseline);
+      // more add cost, not much constraint.
+      const bool take = it != bundle_index.end() &&
+                        (c >= first_free || fixed_cap == 0 || fixed_used[it->second] < fixed_cap);
+      slot[c].push_back(take ? int(bundle.observations.size()) : -1);
+      if (!take) continue;
+      if (c < first_free) ++fixed_used[it->second];
+      bundle.observations.push_back({c, it->second, obs.measurement});
     }
   }
   if (count >= 2) {

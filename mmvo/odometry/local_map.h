@@ -41,13 +41,15 @@ struct TrackedFeature {
 };
 
 struct LocalMapOptions {
-  int window_keyframes = 6;       // newest key frames whose poses local BA refines
-  int retained_keyframes = 30;    // key frames kept (the older ones fixed in local BA); their
-                                  // points stay in the map, so long tracks anchor the pose
-  double min_depth_m = 0.3;       // nearest new point [m]
-  double max_depth_m = 25.0;      // farthest new point [m] (disparity about 1.7 px)
-  double min_found_ratio = 0.25;  // culled below this share of frames found / visible
-  int min_visible_for_ratio = 8;  // the found ratio is judged after this many predictions
+  int window_keyframes = 6;        // newest key frames whose poses local BA refines
+  int retained_keyframes = 30;     // key frames kept (the older ones fixed in local BA); their
+                                   // points stay in the map, so long tracks anchor the pose
+  double min_depth_m = 0.3;        // nearest new point [m]
+  double max_depth_m = 25.0;       // farthest new point [m] (disparity about 1.7 px)
+  double min_found_ratio = 0.25;   // culled below this share of frames found / visible
+  int min_visible_for_ratio = 8;   // the found ratio is judged after this many predictions
+  int max_fixed_observations = 4;  // per point, observations from fixed key frames in local
+                                   // BA (the oldest ones); 0 = all
   std::string Check() const;
 };
 

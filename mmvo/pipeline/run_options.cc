@@ -60,6 +60,7 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"odometry.map.max_depth_m", &d.map.max_depth_m},
       {"odometry.map.min_found_ratio", &d.map.min_found_ratio},
       {"odometry.map.min_visible_for_ratio", &d.map.min_visible_for_ratio},
+      {"odometry.map.max_fixed_observations", &d.map.max_fixed_observations},
       {"odometry.keyframe_interval", &d.keyframe_interval},
       {"odometry.keyframe_min_matches", &d.keyframe_min_matches},
   };
