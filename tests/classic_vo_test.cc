@@ -20,7 +20,7 @@ namespace {
 constexpr double kMaxPositionRmseM = 0.05;
 constexpr double kMaxRotationRmseDeg = 0.5;
 // Not in the issue: a regression guard that also bites on the short gate paths, where 0.05 m
-// is far away (measured: 0.02 % and 0.07 % on the gates, 0.10 % and 0.27 % on I and II).
+// is far away (measured: 0.04 % and 0.06 % on the gates, 0.10 % and 0.26 % on I and II).
 constexpr double kMaxDriftPercent = 0.5;
 
 struct Outcome {
