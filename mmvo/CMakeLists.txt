@@ -1,6 +1,7 @@
 add_subdirectory(geometry)
 add_subdirectory(io)
 add_subdirectory(frontend)
+add_subdirectory(segmentation)
 add_subdirectory(eval)
 add_subdirectory(odometry)
 add_subdirectory(pipeline)

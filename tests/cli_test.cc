@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -243,6 +244,24 @@ TEST(Cli, RunRefusesToReplaceTheDatasetOrAForeignFolder) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("is not an estimate folder"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(foreign / "notes.txt"));
+}
+
+TEST(Cli, SegmentPrintsALabelPerLineAndTheMotions) {
+  std::string text = "# one rigid motion: 0.1 m along z\n";
+  for (int i = 0; i < 12; ++i) {
+    const double x = i % 4, y = (i / 4) % 3, z = 1 + (i * 7) % 5;
+    text += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + " " +
+            std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z + 0.1) + "\n";
+  }
+  const Result r = RunMmvo("segment " + WriteScenario("cli_segment.txt", text).string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 13) << r.output;
+  EXPECT_NE(r.output.find("motion 0: 0.000000 0.000000 0.100000"), std::string::npos) << r.output;
+  const Result bad =
+      RunMmvo("segment " + WriteScenario("cli_segment_bad.txt", "1 2 3 4 5 6\n1 2\n").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("cli_segment_bad.txt:2: only 2 numbers"), std::string::npos)
+      << bad.output;
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ struct CommandTable::Flags {
   EvalFlags eval;
   RunFlags run;
   BenchRunFlags bench_run;
+  SegmentFlags segment;
 };
 
 namespace {
@@ -197,6 +198,8 @@ void CommandTable::AddBench(CLI::App& app) {
 void CommandTable::AddRun(CLI::App& app) {
   CLI::App* cmd = AddRunCommand(app, flags_->run);
   runners_.emplace_back(cmd, [this] { return RunRun(flags_->run); });
+  CLI::App* segment = AddSegmentCommand(app, flags_->segment);
+  runners_.emplace_back(segment, [this] { return RunSegment(flags_->segment); });
 }
 
 int CommandTable::RunSelected() const {

@@ -1,0 +1,74 @@
+#include "mmvo/segmentation/correspondence.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mmvo/io/input_error.h"
+#include "mmvo/segmentation/synthetic_correspondences.h"
+
+namespace mmvo {
+namespace {
+
+TEST(FitRigidMotion, ExactOnNoiseFreePoints) {
+  SyntheticSegmentationOptions options;
+  options.motions = {{50, Vec3(0, 0, 4), 1.0, Vec3(0.1, -0.2, 0.3), Vec3(0.05, 0.2, -0.1)}};
+  options.sigma_at_1m = 0;
+  const auto c = MakeSyntheticCase(options);
+  std::vector<int> all(c.correspondences.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  Pose3 motion;
+  ASSERT_TRUE(FitRigidMotion(c.correspondences, all, &motion));
+  EXPECT_TRUE(motion.isApprox(c.motions[0], 1e-9));
+  const std::vector<int> three{0, 7, 19};
+  ASSERT_TRUE(FitRigidMotion(c.correspondences, three, &motion));
+  EXPECT_TRUE(motion.isApprox(c.motions[0], 1e-9)) << "three points are enough";
+}
+
+TEST(FitRigidMotion, TooFewOrCollinearPointsHaveNoMotion) {
+  std::vector<Correspondence> line;
+  for (int i = 0; i < 5; ++i) line.push_back({Vec3(i, 2 * i, 3), Vec3(i, 2 * i, 3.5)});
+  const std::vector<int> all{0, 1, 2, 3, 4}, two{0, 1};
+  Pose3 motion;
+  EXPECT_FALSE(FitRigidMotion(line, all, &motion));
+  EXPECT_FALSE(FitRigidMotion(line, two, &motion));
+}
+
+TEST(NormalisedResidual2, IsTheSquaredDistanceOverSigma) {
+  const Correspondence c{Vec3(1, 2, 3), Vec3(1, 2, 3.3), 0.1};
+  EXPECT_NEAR(NormalisedResidual2(c, Pose3::Identity()), 9.0, 1e-9);
+}
+
+std::filesystem::path Write(const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / "mmvo_correspondences.txt";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(ReadCorrespondences, ReadsNumbersSigmaAndComments) {
+  const auto c =
+      ReadCorrespondences(Write("# x y z x' y' z' sigma\n\n1 2 3 4 5 6\n"
+                                "0 0 1 0 0 1.1 0.05  # near\n"));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].to, Vec3(4, 5, 6));
+  EXPECT_DOUBLE_EQ(c[0].sigma, 0.01);
+  EXPECT_DOUBLE_EQ(c[1].sigma, 0.05);
+}
+
+TEST(ReadCorrespondences, BadLinesNameTheLine) {
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
+  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6\n1 2 3\n")); },
+              ThrowsMessage<InputError>(HasSubstr("mmvo_correspondences.txt:2: only 3 numbers")));
+  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6 0.1 9\n")); },
+              ThrowsMessage<InputError>(HasSubstr(":1: unexpected '9'")));
+  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 x\n")); },
+              ThrowsMessage<InputError>(HasSubstr(":1: unexpected 'x'")));
+  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6 -1\n")); },
+              ThrowsMessage<InputError>(HasSubstr(":1: sigma must be > 0")));
+  EXPECT_THROW(ReadCorrespondences("/nonexistent/c.txt"), InputError);
+}
+
+}  // namespace
+}  // namespace mmvo

@@ -1,0 +1,36 @@
+// Synthetic correspondence sets for tests and the segmentation benchmark (no rendering): a
+// static background seen by a moving stereo camera plus independently moving objects, with
+// stereo-like noise that grows with depth and a share of outliers. Seeded and deterministic.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mmvo/segmentation/correspondence.h"
+
+namespace mmvo {
+
+struct SyntheticMotionSpec {
+  int points = 200;                   // points on this rigid body
+  Vec3 centre{0, 0, 5};               // where its points are, in the first key frame [m]
+  double extent_m = 1.0;              // half size of the cube the points fill [m]
+  Vec3 translation{0, 0, 0};          // to_from_from translation [m]
+  Vec3 rotation_axis_angle{0, 0, 0};  // to_from_from rotation vector [rad]
+};
+
+struct SyntheticSegmentationOptions {
+  std::vector<SyntheticMotionSpec> motions;  // the first is usually the background
+  double outlier_share = 0.0;                // share of extra correspondences with random `to`
+  double sigma_at_1m = 0.002;  // noise sigma at 1 m depth, growing with depth squared [m]
+  uint32_t seed = 1;
+};
+
+struct SyntheticSegmentationCase {
+  std::vector<Correspondence> correspondences;
+  std::vector<int> labels;  // truth: index into options.motions, or Segmentation::kOutlier
+  std::vector<Pose3> motions;
+};
+
+SyntheticSegmentationCase MakeSyntheticCase(const SyntheticSegmentationOptions& options);
+
+}  // namespace mmvo
