@@ -5,16 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/io/stopwatch.h"
+
 namespace mmvo {
-namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
-
 FeatureGrid::FeatureGrid(const std::vector<FrameFeature>& features, int width, int height,
                          int cell_px)
     : cell_px_(cell_px),

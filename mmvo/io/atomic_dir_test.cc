@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "mmvo/io/text_file.h"
+
 namespace mmvo {
 namespace {
 
@@ -60,6 +62,20 @@ TEST(AtomicDirectory, CommitReplacesAnExistingFolderWhole) {
 TEST(AtomicDirectory, MissingParentIsAnError) {
   EXPECT_THROW(AtomicDirectory(fs::temp_directory_path() / "no_such_parent_mmvo" / "x"),
                std::runtime_error);
+}
+
+TEST(WriteTextFile, WritesAndNamesThePathOnFailure) {
+  const auto path = std::filesystem::temp_directory_path() / "mmvo_text_file.txt";
+  WriteTextFile(path, "one\ntwo\n");
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text, "one\ntwo\n");
+  try {
+    WriteTextFile("/nonexistent/folder/x.txt", "x");
+    FAIL() << "expected a throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/folder/x.txt"), std::string::npos);
+  }
 }
 
 }  // namespace

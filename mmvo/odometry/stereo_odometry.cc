@@ -4,13 +4,10 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "mmvo/io/stopwatch.h"
+
 namespace mmvo {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // Matches within `threshold_px` of their projection under cam_from_ref.
 int CountWithin(const std::vector<Vec3>& points_ref, const std::vector<Vec2>& pixels,

@@ -7,14 +7,11 @@
 
 #include "mmvo/io/atomic_dir.h"
 #include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/stopwatch.h"
+#include "mmvo/io/text_file.h"
 
 namespace mmvo {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 void AddTimes(const FrontendTimings& f, const OdometryTimings& o, StageTimes* times) {
   times->total_ms["detect"] += f.detect_ms;
@@ -31,13 +28,6 @@ std::vector<LabelledFeature> StaticLabels(const StereoFrame& frame) {
   labels.reserve(frame.features.size());
   for (const FrameFeature& f : frame.features) labels.push_back({f.pixel.x(), f.pixel.y(), 0});
   return labels;
-}
-
-void WriteJson(const std::filesystem::path& path, const nlohmann::json& json) {
-  std::ofstream out(path);
-  out << json.dump(2) << "\n";
-  out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
 // The output replaces what is there on success, so it must not be the dataset (or hold it),
@@ -139,7 +129,8 @@ ClassicRunSummary RunClassic(const StereoSequence& sequence, const std::filesyst
   summary.times.frames = frames;
   if (request.write) {
     WriteTum(folder->staging() / "cam0.tum", cam0);
-    WriteJson(folder->staging() / "run.json", summary.Json(options, sequence.folder()));
+    WriteTextFile(folder->staging() / "run.json",
+                  summary.Json(options, sequence.folder()).dump(2) + "\n");
     folder->Commit();
   }
   return summary;

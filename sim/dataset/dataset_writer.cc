@@ -7,19 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "mmvo/io/text_file.h"
 #include "sim/scenario/scenario_yaml.h"
 
 namespace sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
-}
 
 const char* ScriptName(MoverScript::Type type) {
   switch (type) {
@@ -112,10 +106,10 @@ void WriteDatasetFiles(const fs::path& root, const Scenario& scenario, const mmv
     mmvo::WriteTum(root / "gt" / "objects" / (std::to_string(scenario.movers[k].id) + ".tum"),
                    t.world_from_objects[k]);
   }
-  WriteText(root / "gt" / "objects.yaml", ObjectsYaml(scenario));
-  WriteText(root / "scenario.yaml", ScenarioToYaml(scenario));
-  WriteText(root / "orbslam2.yaml", OrbSlamSettings(scenario, rig));
-  WriteText(root / "meta.json", MetaJson(scenario, t, gt_only, base_from_cam0));
+  mmvo::WriteTextFile(root / "gt" / "objects.yaml", ObjectsYaml(scenario));
+  mmvo::WriteTextFile(root / "scenario.yaml", ScenarioToYaml(scenario));
+  mmvo::WriteTextFile(root / "orbslam2.yaml", OrbSlamSettings(scenario, rig));
+  mmvo::WriteTextFile(root / "meta.json", MetaJson(scenario, t, gt_only, base_from_cam0));
 }
 
 }  // namespace sim

@@ -8,6 +8,7 @@
 
 #include "mmvo/eval/evaluate.h"
 #include "mmvo/eval/report.h"
+#include "mmvo/io/text_file.h"
 #include "sim/dataset/render_bench.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -56,13 +57,6 @@ struct CommandTable::Flags {
 
 namespace {
 
-void WriteFileOrThrow(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": cannot write");
-}
-
 int RunSimulate(const SimulateFlags& f) {
   const sim::Scenario scenario = sim::LoadScenario(f.scenario);
   sim::SimulateOptions options;
@@ -94,7 +88,7 @@ int RunEval(const EvalFlags& f) {
   }
   const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate);
   std::printf("%s", evaluation.Table().c_str());
-  if (!f.json.empty()) WriteFileOrThrow(f.json, evaluation.Json());
+  if (!f.json.empty()) mmvo::WriteTextFile(f.json, evaluation.Json());
   if (!f.report.empty()) {
     mmvo::WriteReport(evaluation, f.dataset, f.estimate, f.report);
     std::printf("report: %s/index.html\n", f.report.c_str());
@@ -109,7 +103,7 @@ int RunBenchRender(const BenchRenderFlags& f) {
   options.threads = f.threads;
   const sim::RenderBenchResult result = sim::BenchRender(sim::LoadScenario(f.scenario), options);
   std::printf("%s", result.Table().c_str());
-  if (!f.json.empty()) WriteFileOrThrow(f.json, result.Json());
+  if (!f.json.empty()) mmvo::WriteTextFile(f.json, result.Json());
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 
+#include "mmvo/io/text_file.h"
 #include "mmvo/pipeline/classic_run.h"
 #include "mmvo/segmentation/sequential_ransac.h"
 #include "tools/mmvo/progress.h"
@@ -16,13 +17,6 @@ mmvo::RunOptions Options(const std::string& config) {
   mmvo::RunOptions options;
   if (!config.empty()) mmvo::LoadRunOptions(config, &options);
   return options;
-}
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
 }  // namespace
@@ -146,7 +140,7 @@ int RunBenchRun(const BenchRunFlags& f) {
   }
   std::printf("%d frames, one thread: %.1f frames/s (%.1f with PNG reading)\n", summary.frames,
               json["fps"].get<double>(), json["fps_with_reading"].get<double>());
-  if (!f.json.empty()) WriteText(f.json, json.dump(2) + "\n");
+  if (!f.json.empty()) mmvo::WriteTextFile(f.json, json.dump(2) + "\n");
   return 0;
 }
 
