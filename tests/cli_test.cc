@@ -253,15 +253,43 @@ TEST(Cli, SegmentPrintsALabelPerLineAndTheMotions) {
     text += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + " " +
             std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z + 0.1) + "\n";
   }
-  const Result r = RunMmvo("segment " + WriteScenario("cli_segment.txt", text).string());
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 13) << r.output;
-  EXPECT_NE(r.output.find("motion 0: 0.000000 0.000000 0.100000"), std::string::npos) << r.output;
+  const fs::path file = WriteScenario("cli_segment.txt", text);
+  for (const char* method : {"", " --method sequential_ransac", " --method j_linkage"}) {
+    const Result r = RunMmvo("segment " + file.string() + method);
+    ASSERT_EQ(r.status, 0) << method << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 13) << method << r.output;
+    EXPECT_NE(r.output.find("motion 0: 0.000000 0.000000 0.100000"), std::string::npos)
+        << method << r.output;
+  }
+  EXPECT_EQ(RunMmvo("segment " + file.string() + " --method spectral").status, 2);
   const Result bad =
       RunMmvo("segment " + WriteScenario("cli_segment_bad.txt", "1 2 3 4 5 6\n1 2\n").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("cli_segment_bad.txt:2: only 2 numbers"), std::string::npos)
       << bad.output;
+}
+
+TEST(Cli, BenchSegmentationPrintsTheTableAndWritesTheJson) {
+  const fs::path json_path = fs::temp_directory_path() / "mmvo_cli_bench_segmentation.json";
+  fs::remove(json_path);
+  const Result r = RunMmvo(
+      "bench segmentation --seeds 1 --timing-repeats 1 --methods permutation "
+      "sequential_ransac --json " +
+      json_path.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("13 cases"), std::string::npos) << r.output;
+  std::ifstream in(json_path);
+  const std::string json((std::istreambuf_iterator<char>(in)), {});
+  for (const char* key :
+       {"\"permutation\"", "\"sequential_ransac\"", "\"mean_misclassification\"",
+        "\"worst_misclassification\"", "\"right_count_share\"", "\"ms_1000_points\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  const Result help = RunMmvo("bench segmentation --help");
+  for (const char* flag : {"--methods", "--seeds", "--depth-sigma-at-1m", "--lateral-sigma-at-1m",
+                           "--timing-repeats", "--per-case", "--json"}) {
+    EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "mmvo/segmentation/correspondence.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -8,25 +11,113 @@
 
 namespace mmvo {
 
+namespace {
+
+// Information matrix of a correspondence's difference: 1/sigma^2 across its ray, 1/sigma_ray^2
+// along it.
+Eigen::Matrix3d Information(const Correspondence& c) {
+  const double across = 1.0 / (c.sigma * c.sigma);
+  const double along = 1.0 / (c.SigmaRay() * c.SigmaRay());
+  const double range = c.to.norm();
+  if (!(range > 0) || along == across) return across * Eigen::Matrix3d::Identity();
+  const Vec3 ray = c.to / range;
+  return across * Eigen::Matrix3d::Identity() + (along - across) * ray * ray.transpose();
+}
+
+Eigen::Matrix3d Hat(const Vec3& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+// Weighted Kabsch with one weight per point (1 / sigma_ray^2, the conservative one). False
+// for collinear or coincident points.
+bool Kabsch(std::span<const Correspondence> correspondences, std::span<const int> indices,
+            Pose3* to_from_from) {
+  double weight_sum = 0;
+  Vec3 from_mean = Vec3::Zero(), to_mean = Vec3::Zero();
+  for (int i : indices) {
+    const Correspondence& c = correspondences[i];
+    const double w = 1.0 / (c.SigmaRay() * c.SigmaRay());
+    weight_sum += w, from_mean += w * c.from, to_mean += w * c.to;
+  }
+  from_mean /= weight_sum, to_mean /= weight_sum;
+  Eigen::Matrix3d from_spread = Eigen::Matrix3d::Zero(), cross = Eigen::Matrix3d::Zero();
+  for (int i : indices) {
+    const Correspondence& c = correspondences[i];
+    const double w = 1.0 / (c.SigmaRay() * c.SigmaRay()) / weight_sum;
+    const Vec3 f = c.from - from_mean;
+    from_spread += w * f * f.transpose();
+    cross += w * (c.to - to_mean) * f.transpose();
+  }
+  // Collinear (or coincident) points leave the rotation about their line free.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spread(from_spread);
+  const Vec3 extent = spread.eigenvalues();  // ascending
+  if (!(extent(1) > 1e-12 * extent(2))) return false;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) flip(2, 2) = -1;
+  *to_from_from = Pose3::Identity();
+  to_from_from->linear() = svd.matrixU() * flip * svd.matrixV().transpose();
+  to_from_from->translation() = to_mean - to_from_from->linear() * from_mean;
+  return to_from_from->matrix().allFinite();
+}
+
+// Gauss-Newton steps on the summed NormalisedResidual2, left perturbation (rotation, shift).
+void RefineAnisotropic(std::span<const Correspondence> correspondences,
+                       std::span<const int> indices, int iterations, Pose3* to_from_from) {
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int i : indices) {
+      const Correspondence& c = correspondences[i];
+      const Vec3 moved = *to_from_from * c.from;
+      Eigen::Matrix<double, 3, 6> jacobian;
+      jacobian << -Hat(moved), Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d information = Information(c);
+      normal += jacobian.transpose() * information * jacobian;
+      gradient += jacobian.transpose() * information * (moved - c.to);
+    }
+    const Eigen::Matrix<double, 6, 1> step = -normal.ldlt().solve(gradient);
+    if (!step.allFinite()) return;
+    const double angle = step.head<3>().norm();
+    const Eigen::Matrix3d turn =
+        angle > 0 ? Eigen::AngleAxisd(angle, step.head<3>() / angle).toRotationMatrix()
+                  : Eigen::Matrix3d::Identity();
+    to_from_from->linear() = turn * to_from_from->linear();
+    to_from_from->translation() = turn * to_from_from->translation() + step.tail<3>();
+  }
+}
+
+}  // namespace
+
+Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const Vec3& to,
+                                    double to_sigma_z, double fx, double pixel_sigma) {
+  const double from_across = from.z() * pixel_sigma / fx, to_across = to.z() * pixel_sigma / fx;
+  Correspondence c{from, to};
+  c.sigma = std::sqrt(from_across * from_across + to_across * to_across);
+  c.sigma_ray = std::sqrt(from_sigma_z * from_sigma_z + to_sigma_z * to_sigma_z);
+  return c;
+}
+
 bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<const int> indices,
                     Pose3* to_from_from) {
   if (indices.size() < 3) return false;
-  Eigen::Matrix3Xd from(3, indices.size()), to(3, indices.size());
-  for (size_t k = 0; k < indices.size(); ++k) {
-    from.col(k) = correspondences[indices[k]].from;
-    to.col(k) = correspondences[indices[k]].to;
-  }
-  // Collinear (or coincident) points leave the rotation about their line free.
-  const Eigen::Matrix3Xd centred = from.colwise() - from.rowwise().mean();
-  const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
-  const Vec3 spread = svd.singularValues();
-  if (!(spread(1) > 1e-9 * std::max(1.0, spread(0)))) return false;
-  to_from_from->matrix() = Eigen::umeyama(from, to, /*with_scaling=*/false);
+  if (!Kabsch(correspondences, indices, to_from_from)) return false;
+  const bool isotropic = std::all_of(indices.begin(), indices.end(), [&](int i) {
+    return correspondences[i].SigmaRay() == correspondences[i].sigma;
+  });
+  if (!isotropic) RefineAnisotropic(correspondences, indices, 2, to_from_from);
   return to_from_from->matrix().allFinite();
 }
 
 double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from) {
-  return (to_from_from * c.from - c.to).squaredNorm() / (c.sigma * c.sigma);
+  const Vec3 e = to_from_from * c.from - c.to;
+  const double total = e.squaredNorm() / (c.sigma * c.sigma);
+  const double range = c.to.norm();
+  if (!(range > 0) || c.SigmaRay() == c.sigma) return total;
+  const double along = e.dot(c.to) / range;
+  return total + along * along * (1.0 / (c.SigmaRay() * c.SigmaRay()) - 1.0 / (c.sigma * c.sigma));
 }
 
 std::vector<Correspondence> ReadCorrespondences(const std::filesystem::path& path) {
@@ -37,22 +128,26 @@ std::vector<Correspondence> ReadCorrespondences(const std::filesystem::path& pat
   for (int number = 1; std::getline(in, line); ++number) {
     if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     std::istringstream fields(line);
-    double v[7];
+    double v[8];
     int count = 0;
-    while (count < 7 && fields >> v[count]) ++count;
+    while (count < 8 && fields >> v[count]) ++count;
     std::string rest;
     const bool trailing = !fields.eof() && (fields.clear(), fields >> rest);
     if (count == 0 && !trailing) continue;  // blank or comment
     auto bad = [&](const std::string& what) {
       throw InputError(path.string() + ":" + std::to_string(number) + ": " + what +
-                       " (expected `x y z x' y' z' [sigma]`)");
+                       " (expected `x y z x' y' z' [sigma [sigma_ray]]`)");
     };
     if (trailing) bad("unexpected '" + rest + "'");
     if (count < 6) bad("only " + std::to_string(count) + " numbers");
     Correspondence c{Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])};
-    if (count == 7) {
+    if (count >= 7) {
       if (!(v[6] > 0)) bad("sigma must be > 0");
       c.sigma = v[6];
+    }
+    if (count == 8) {
+      if (!(v[7] > 0)) bad("sigma_ray must be > 0");
+      c.sigma_ray = v[7];
     }
     correspondences.push_back(c);
   }

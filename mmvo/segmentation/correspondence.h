@@ -3,6 +3,7 @@
 // uncertainty per point, and the segmentation found: rigid motions and a label per point.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <span>
 #include <vector>
@@ -11,10 +12,15 @@
 
 namespace mmvo {
 
+// Stereo points are much less certain along the viewing ray than across it, so the noise of
+// the position difference (to - motion * from) has two parts: `sigma` across the ray of `to`
+// (from the camera at the origin to the point) and `sigma_ray` along it.
 struct Correspondence {
-  Vec3 from;            // point in the first key frame [m]
-  Vec3 to;              // the same point in the second key frame [m]
-  double sigma = 0.01;  // standard deviation of the position difference, per axis [m]
+  Vec3 from;             // point in the first key frame [m]
+  Vec3 to;               // the same point in the second key frame [m]
+  double sigma = 0.01;   // std of the position difference across the ray, per axis [m]
+  double sigma_ray = 0;  // std along the ray [m]; 0 (or below sigma): sigma, isotropic
+  double SigmaRay() const { return std::max(sigma, sigma_ray); }
 };
 
 struct Segmentation {
@@ -23,17 +29,24 @@ struct Segmentation {
   std::vector<Pose3> motions;  // to_from_from of each motion: to = motion * from
 };
 
-// Rigid motion (no scale) that best maps from onto to in the least-squares sense (Kabsch /
-// Umeyama via Eigen). Needs at least 3 non-collinear points; returns false otherwise.
+// A correspondence of two stereo-triangulated points (each in its key frame's left camera):
+// across the ray each point is uncertain by its depth times pixel_sigma / fx, along the ray by
+// its depth sigma; the two key frames' variances add.
+Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const Vec3& to,
+                                    double to_sigma_z, double fx, double pixel_sigma);
+
+// Rigid motion (no scale) that best maps from onto to: the minimum of the summed
+// NormalisedResidual2 (weighted Kabsch, then Gauss-Newton on the two-part noise). Needs at
+// least 3 non-collinear points; returns false otherwise.
 bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<const int> indices,
                     Pose3* to_from_from);
 
-// Squared residual of a correspondence under a motion, in units of its sigma (chi-square
-// with 3 degrees of freedom for an inlier).
+// Squared residual of a correspondence under a motion, its parts across and along the ray in
+// units of sigma and sigma_ray (chi-square with 3 degrees of freedom for an inlier).
 double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from);
 
-// `x y z x' y' z' [sigma]` per line, `#` comments and blank lines allowed. Throws InputError
-// naming the file and line for anything else (or for sigma <= 0).
+// `x y z x' y' z' [sigma [sigma_ray]]` per line, `#` comments and blank lines allowed. Throws
+// InputError naming the file and line for anything else (or for sigma <= 0).
 std::vector<Correspondence> ReadCorrespondences(const std::filesystem::path& path);
 
 }  // namespace mmvo

@@ -26,6 +26,52 @@ TEST(FitRigidMotion, ExactOnNoiseFreePoints) {
   EXPECT_TRUE(motion.isApprox(c.motions[0], 1e-9)) << "three points are enough";
 }
 
+TEST(FitRigidMotion, ExactOnNoiseFreePointsWithAlongRayNoise) {
+  SyntheticSegmentationOptions options;
+  options.motions = {{40, Vec3(0.5, 0, 5), 1.5, Vec3(0.1, -0.2, 0.3), Vec3(0.05, 0.2, -0.1)}};
+  options.sigma_at_1m = 0;
+  auto c = MakeSyntheticCase(options);
+  for (size_t i = 0; i < c.correspondences.size(); ++i) {
+    c.correspondences[i].sigma = 0.001 * (1 + i % 3);
+    c.correspondences[i].sigma_ray = 0.05 * (1 + i % 5);
+  }
+  std::vector<int> all(c.correspondences.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  Pose3 motion;
+  ASSERT_TRUE(FitRigidMotion(c.correspondences, all, &motion));
+  EXPECT_TRUE(motion.isApprox(c.motions[0], 1e-9));
+}
+
+TEST(FitRigidMotion, AlongRayNoiseWeighsLessThanCrossRayNoise) {
+  // Four points; the last one is displaced 0.1 m, once along its ray and once across it. The
+  // fit should follow the displacement where it is certain (across) and shrug it off along.
+  const double along_sigma = 1.0, across_sigma = 0.001;
+  std::vector<Correspondence> base{{Vec3(-1, 0, 4), Vec3(-1, 0, 4)},
+                                   {Vec3(1, 0, 4), Vec3(1, 0, 4)},
+                                   {Vec3(0, 1, 4), Vec3(0, 1, 4)},
+                                   {Vec3(0, -1, 4), Vec3(0, -1, 4)}};
+  for (auto& c : base) c.sigma = across_sigma, c.sigma_ray = along_sigma;
+  const std::vector<int> all{0, 1, 2, 3};
+  auto moved_by = [&](const Vec3& shift) {
+    auto c = base;
+    c[3].to += shift;
+    Pose3 motion;
+    EXPECT_TRUE(FitRigidMotion(c, all, &motion));
+    return (motion * base[3].from - base[3].from).norm();
+  };
+  const Vec3 ray = base[3].to.normalized();
+  EXPECT_LT(moved_by(0.1 * ray), 0.01) << "along the ray: mostly ignored";
+  EXPECT_GT(moved_by(Vec3(0.1, 0, 0)), 0.02) << "across the ray: followed";
+}
+
+TEST(NormalisedResidual2, SplitsAlongAndAcrossTheRay) {
+  Correspondence c{Vec3(0, 0, 5), Vec3(0, 0, 5), 0.01, 0.1};
+  const Pose3 along(Eigen::Translation3d(0, 0, 0.2));
+  const Pose3 across(Eigen::Translation3d(0.02, 0, 0));
+  EXPECT_NEAR(NormalisedResidual2(c, along), 4.0, 1e-9) << "(0.2 / 0.1)^2";
+  EXPECT_NEAR(NormalisedResidual2(c, across), 4.0, 1e-9) << "(0.02 / 0.01)^2";
+}
+
 TEST(FitRigidMotion, TooFewOrCollinearPointsHaveNoMotion) {
   std::vector<Correspondence> line;
   for (int i = 0; i < 5; ++i) line.push_back({Vec3(i, 2 * i, 3), Vec3(i, 2 * i, 3.5)});
@@ -56,13 +102,22 @@ TEST(ReadCorrespondences, ReadsNumbersSigmaAndComments) {
   EXPECT_DOUBLE_EQ(c[1].sigma, 0.05);
 }
 
+TEST(ReadCorrespondences, ReadsTheAlongRaySigma) {
+  const auto c = ReadCorrespondences(Write("1 2 3 4 5 6 0.01 0.2\n1 2 3 4 5 6\n"));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_DOUBLE_EQ(c[0].sigma_ray, 0.2);
+  EXPECT_DOUBLE_EQ(c[1].SigmaRay(), 0.01) << "no sigma_ray: isotropic";
+}
+
 TEST(ReadCorrespondences, BadLinesNameTheLine) {
   using ::testing::HasSubstr;
   using ::testing::ThrowsMessage;
   EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6\n1 2 3\n")); },
               ThrowsMessage<InputError>(HasSubstr("mmvo_correspondences.txt:2: only 3 numbers")));
-  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6 0.1 9\n")); },
+  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6 0.1 0.2 9\n")); },
               ThrowsMessage<InputError>(HasSubstr(":1: unexpected '9'")));
+  EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6 0.1 0\n")); },
+              ThrowsMessage<InputError>(HasSubstr(":1: sigma_ray must be > 0")));
   EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 x\n")); },
               ThrowsMessage<InputError>(HasSubstr(":1: unexpected 'x'")));
   EXPECT_THAT([] { ReadCorrespondences(Write("1 2 3 4 5 6 -1\n")); },

@@ -2,8 +2,10 @@
 // preference method and the baselines), so the benchmark and `mmvo segment` treat them alike.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "mmvo/segmentation/correspondence.h"
 
@@ -19,5 +21,10 @@ class MotionSegmenter {
 
 // Whether two labellings split the points the same way (labels renamed, outliers equal).
 bool SamePartition(std::span<const int> a, std::span<const int> b);
+
+// The methods by name, with default options: permutation (the paper's), sequential_ransac and
+// j_linkage (baselines). Throws InputError naming the known methods for any other name.
+std::unique_ptr<MotionSegmenter> MakeSegmenter(const std::string& name);
+std::vector<std::string> SegmenterNames();
 
 }  // namespace mmvo

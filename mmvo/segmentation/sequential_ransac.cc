@@ -1,35 +1,28 @@
 #include "mmvo/segmentation/sequential_ransac.h"
 
-#include <map>
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
 namespace mmvo {
 namespace {
 
+// Inliers of a motion and its MSAC cost (residuals truncated at the gate; lower is better,
+// and unlike a plain count it prefers the motion that fits its inliers tightly).
 std::vector<int> Inliers(std::span<const Correspondence> c, const std::vector<int>& candidates,
-                         const Pose3& motion, double chi2) {
+                         const Pose3& motion, double chi2, double* cost) {
   std::vector<int> inliers;
+  *cost = 0;
   for (int i : candidates) {
-    if (NormalisedResidual2(c[i], motion) <= chi2) inliers.push_back(i);
+    const double r2 = NormalisedResidual2(c[i], motion);
+    *cost += std::min(r2, chi2);
+    if (r2 <= chi2) inliers.push_back(i);
   }
   return inliers;
 }
 
 }  // namespace
-
-bool SamePartition(std::span<const int> a, std::span<const int> b) {
-  if (a.size() != b.size()) return false;
-  std::map<int, int> a_to_b, b_to_a;
-  for (size_t i = 0; i < a.size(); ++i) {
-    if ((a[i] < 0) != (b[i] < 0)) return false;
-    if (a[i] < 0) continue;
-    const auto [ab, new_ab] = a_to_b.emplace(a[i], b[i]);
-    const auto [ba, new_ba] = b_to_a.emplace(b[i], a[i]);
-    if (ab->second != b[i] || ba->second != a[i]) return false;
-  }
-  return true;
-}
 
 std::string SequentialRansacOptions::Check() const {
   if (iterations < 1 || min_inliers < 3 || max_motions < 1) {
@@ -55,6 +48,7 @@ Segmentation SequentialRansac::Segment(std::span<const Correspondence> c) const 
   const SequentialRansacOptions& o = options_;
   while (int(result.motions.size()) < o.max_motions && int(remaining.size()) >= o.min_inliers) {
     std::vector<int> best;
+    double best_cost = std::numeric_limits<double>::infinity();
     Pose3 best_motion = Pose3::Identity();
     for (int it = 0; it < o.iterations; ++it) {
       int sample[3];
@@ -62,14 +56,19 @@ Segmentation SequentialRansac::Segment(std::span<const Correspondence> c) const 
       if (sample[0] == sample[1] || sample[1] == sample[2] || sample[0] == sample[2]) continue;
       Pose3 motion;
       if (!FitRigidMotion(c, sample, &motion)) continue;
-      std::vector<int> inliers = Inliers(c, remaining, motion, o.chi2_inlier);
-      if (inliers.size() > best.size()) best = std::move(inliers), best_motion = motion;
+      double cost;
+      std::vector<int> inliers = Inliers(c, remaining, motion, o.chi2_inlier, &cost);
+      if (cost < best_cost) best = std::move(inliers), best_cost = cost, best_motion = motion;
     }
     if (int(best.size()) < o.min_inliers) break;
-    // One refit on all inliers, which then decide the final set.
-    if (Pose3 refit; FitRigidMotion(c, best, &refit)) {
-      std::vector<int> refined = Inliers(c, remaining, refit, o.chi2_inlier);
-      if (refined.size() >= best.size()) best = std::move(refined), best_motion = refit;
+    // Local optimisation (as in LO-RANSAC): refit on the inliers while that lowers the cost.
+    for (int refit_round = 0; refit_round < 3; ++refit_round) {
+      Pose3 refit;
+      if (!FitRigidMotion(c, best, &refit)) break;
+      double cost;
+      std::vector<int> refined = Inliers(c, remaining, refit, o.chi2_inlier, &cost);
+      if (!(cost < best_cost)) break;
+      best = std::move(refined), best_cost = cost, best_motion = refit;
     }
     const int label = int(result.motions.size());
     result.motions.push_back(best_motion);

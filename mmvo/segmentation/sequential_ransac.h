@@ -1,7 +1,7 @@
-// Baseline: sequential RANSAC. Fit the rigid motion with the most inliers (chi-square gate on
-// the residual normalised by each point's sigma), remove its inliers, repeat until the best
-// motion has too few. Simple and fast, but greedy: a motion found early can swallow points of
-// a similar one, and the threshold is fixed.
+// Baseline: sequential RANSAC. Fit the rigid motion with the best MSAC score (chi-square gate
+// on the residual normalised by each point's sigma), refine it on its inliers, remove them,
+// repeat until the best motion has too few. Simple and fast, but greedy: a motion found early can
+// swallow points of a similar one, and the threshold is fixed.
 #pragma once
 
 #include <cstdint>

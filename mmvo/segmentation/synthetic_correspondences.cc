@@ -12,6 +12,13 @@ double Normal(std::mt19937& g) {
   return std::sqrt(-2.0 * std::log(Uniform(g))) * std::cos(2.0 * M_PI * Uniform(g));
 }
 
+void AddStereoNoise(double across, double along, std::mt19937& g, Vec3* point) {
+  const Vec3 ray = point->norm() > 0 ? point->normalized() : Vec3::UnitZ();
+  const Vec3 noise(Normal(g), Normal(g), Normal(g));
+  const Vec3 along_part = noise.dot(ray) * ray;
+  *point += (across * (noise - along_part) + along * along_part) / std::sqrt(2.0);
+}
+
 Pose3 MotionOf(const SyntheticMotionSpec& spec) {
   Pose3 motion = Pose3::Identity();
   const double angle = spec.rotation_axis_angle.norm();
@@ -35,11 +42,14 @@ SyntheticSegmentationCase MakeSyntheticCase(const SyntheticSegmentationOptions& 
     for (int k = 0; k < spec.points; ++k) {
       Vec3 from = spec.centre;
       for (int a = 0; a < 3; ++a) from[a] += spec.extent_m * (2 * Uniform(generator) - 1);
-      const double sigma = o.sigma_at_1m * std::max(1.0, from.z() * from.z());
-      // The stated sigma has a floor so that noise-free cases still have a finite chi-square.
-      Correspondence c{from, motion * from, std::max(sigma, 1e-6)};
-      for (int a = 0; a < 3; ++a) c.to[a] += sigma / std::sqrt(2.0) * Normal(generator);
-      for (int a = 0; a < 3; ++a) c.from[a] += sigma / std::sqrt(2.0) * Normal(generator);
+      const double depth = std::max(1.0, from.z());
+      const double along = o.sigma_at_1m * depth * depth;
+      const double across = o.lateral_sigma_at_1m < 0 ? along : o.lateral_sigma_at_1m * depth;
+      // The stated sigmas have a floor so that noise-free cases still have a finite chi-square.
+      Correspondence c{from, motion * from, std::max(across, 1e-6), std::max(along, 1e-6)};
+      // Each key frame's point gets half the variance, along and across its own ray.
+      AddStereoNoise(across, along, generator, &c.to);
+      AddStereoNoise(across, along, generator, &c.from);
       result.correspondences.push_back(c);
       result.labels.push_back(m);
       ++inliers;

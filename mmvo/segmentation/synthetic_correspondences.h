@@ -21,7 +21,9 @@ struct SyntheticMotionSpec {
 struct SyntheticSegmentationOptions {
   std::vector<SyntheticMotionSpec> motions;  // the first is usually the background
   double outlier_share = 0.0;                // share of extra correspondences with random `to`
-  double sigma_at_1m = 0.002;  // noise sigma at 1 m depth, growing with depth squared [m]
+  double sigma_at_1m = 0.002;       // along-ray (depth) sigma at 1 m, growing with depth^2 [m]
+  double lateral_sigma_at_1m = -1;  // across-ray sigma at 1 m, growing with depth [m];
+                                    // negative: the same as the along-ray sigma (isotropic)
   uint32_t seed = 1;
 };
 

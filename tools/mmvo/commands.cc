@@ -14,6 +14,7 @@
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/mmvo/progress.h"
 #include "tools/mmvo/run_commands.h"
+#include "tools/mmvo/segment_commands.h"
 
 namespace mmvo_cli {
 namespace {
@@ -53,6 +54,7 @@ struct CommandTable::Flags {
   RunFlags run;
   BenchRunFlags bench_run;
   SegmentFlags segment;
+  BenchSegmentationFlags bench_segmentation;
 };
 
 namespace {
@@ -187,6 +189,9 @@ void CommandTable::AddBench(CLI::App& app) {
   runners_.emplace_back(render, [&f] { return RunBenchRender(f); });
   CLI::App* run = AddBenchRunCommand(*bench, flags_->bench_run);
   runners_.emplace_back(run, [this] { return RunBenchRun(flags_->bench_run); });
+  CLI::App* segmentation = AddBenchSegmentationCommand(*bench, flags_->bench_segmentation);
+  runners_.emplace_back(segmentation,
+                        [this] { return RunBenchSegmentation(flags_->bench_segmentation); });
 }
 
 void CommandTable::AddRun(CLI::App& app) {

@@ -6,8 +6,9 @@ namespace mmvo_cli {
 
 using Clock = std::chrono::steady_clock;
 
-Progress::Progress(std::string what, std::FILE* out)
+Progress::Progress(std::string what, std::FILE* out, std::string unit)
     : what_(std::move(what)),
+      unit_(std::move(unit)),
       out_(out),
       terminal_(isatty(fileno(out))),
       start_(Clock::now()),
@@ -24,11 +25,11 @@ void Progress::Update(int done, int total) {
     last_print_ = now;
     constexpr int kWidth = 30;
     const int filled = total > 0 ? done * kWidth / total : kWidth;
-    std::fprintf(out_, "\r%s [%-*s] %d/%d  %.1f frames/s  ETA %.0f s ", what_.c_str(), kWidth,
-                 std::string(filled, '#').c_str(), done, total, rate, eta);
+    std::fprintf(out_, "\r%s [%-*s] %d/%d  %.1f %s/s  ETA %.0f s ", what_.c_str(), kWidth,
+                 std::string(filled, '#').c_str(), done, total, rate, unit_.c_str(), eta);
   } else if (percent / 10 != last_percent_ / 10 || done == total) {
-    std::fprintf(out_, "%s: %d/%d frames (%d%%), %.1f frames/s, ETA %.0f s\n", what_.c_str(), done,
-                 total, percent, rate, eta);
+    std::fprintf(out_, "%s: %d/%d %s (%d%%), %.1f %s/s, ETA %.0f s\n", what_.c_str(), done, total,
+                 unit_.c_str(), percent, rate, unit_.c_str(), eta);
   }
   last_percent_ = percent;
   std::fflush(out_);

@@ -9,13 +9,13 @@ namespace mmvo_cli {
 
 class Progress {
  public:
-  Progress(std::string what, std::FILE* out = stderr);
-  // Reports `done` of `total` units (frames); cheap to call every unit.
+  Progress(std::string what, std::FILE* out = stderr, std::string unit = "frames");
+  // Reports `done` of `total` units; cheap to call every unit.
   void Update(int done, int total);
   void Finish();
 
  private:
-  std::string what_;
+  std::string what_, unit_;
   std::FILE* out_;
   bool terminal_;
   std::chrono::steady_clock::time_point start_, last_print_;

@@ -7,7 +7,6 @@
 
 #include "mmvo/io/text_file.h"
 #include "mmvo/pipeline/classic_run.h"
-#include "mmvo/segmentation/sequential_ransac.h"
 #include "tools/mmvo/progress.h"
 
 namespace mmvo_cli {
@@ -61,38 +60,6 @@ CLI::App* AddBenchRunCommand(CLI::App& bench, BenchRunFlags& f) {
                   "also write the figures to this JSON file: fps, fps_with_reading, ms_per_stage\n"
                   "(read, detect, describe, stereo, match, pnp, pose, keyframe), frames");
   return cmd;
-}
-
-CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& f) {
-  CLI::App* cmd = app.add_subcommand(
-      "segment",
-      "Motion segmentation of 3D-3D correspondences: reads one per line, `x y z x' y' z'\n"
-      "[sigma]` (the same point in two frames [m], sigma its noise [m], default 0.01; `#`\n"
-      "comments allowed) and prints one label per line (-1 = outlier), then one line per\n"
-      "motion: `motion K: tx ty tz qx qy qz qw` (to = motion * from).");
-  cmd->add_option("file", f.file, "correspondence file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--method", f.method,
-                  "sequential_ransac (the permutation-preference method is issue 5's next step)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"sequential_ransac"}));
-  return cmd;
-}
-
-int RunSegment(const SegmentFlags& f) {
-  const std::vector<mmvo::Correspondence> correspondences = mmvo::ReadCorrespondences(f.file);
-  const mmvo::SequentialRansac segmenter;
-  const mmvo::Segmentation s = segmenter.Segment(correspondences);
-  for (int label : s.labels) std::printf("%d\n", label);
-  for (size_t k = 0; k < s.motions.size(); ++k) {
-    const mmvo::Vec3 t = s.motions[k].translation();
-    mmvo::Quat q(s.motions[k].linear());
-    if (q.w() < 0) q.coeffs() *= -1;
-    // Round-off below the printed precision would print as "-0.000000".
-    auto clean = [](double v) { return std::abs(v) < 5e-10 ? 0.0 : v; };
-    std::printf("motion %zu: %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", k, clean(t.x()), clean(t.y()),
-                clean(t.z()), clean(q.x()), clean(q.y()), clean(q.z()), clean(q.w()));
-  }
-  return 0;
 }
 
 int RunRun(const RunFlags& f) {

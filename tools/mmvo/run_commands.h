@@ -23,17 +23,10 @@ struct BenchRunFlags {
   std::string json;
 };
 
-struct SegmentFlags {
-  std::string file;
-  std::string method = "sequential_ransac";
-};
-
 // Register the flags on `app` and return the subcommand; `run` is what RunSelected calls.
 CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags);
 CLI::App* AddBenchRunCommand(CLI::App& bench, BenchRunFlags& flags);
-CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& flags);
 int RunRun(const RunFlags& flags);
-int RunSegment(const SegmentFlags& flags);
 int RunBenchRun(const BenchRunFlags& flags);
 
 }  // namespace mmvo_cli

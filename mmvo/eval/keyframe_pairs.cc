@@ -1,0 +1,189 @@
+#include "mmvo/eval/keyframe_pairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "mmvo/frontend/stereo_frame.h"
+#include "mmvo/io/frame_files.h"
+#include "mmvo/io/image.h"
+#include "mmvo/io/input_error.h"
+#include "mmvo/io/trajectory.h"
+#include "mmvo/pipeline/stereo_sequence.h"
+
+namespace mmvo {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Ground truth of the dataset: camera poses per frame, each mover's poses by time.
+struct Truth {
+  Trajectory cam0;                   // world_from_cam0 per frame
+  std::map<int, Trajectory> movers;  // instance id -> world_from_object
+};
+
+Truth ReadTruth(const fs::path& dataset, int frames) {
+  Truth truth;
+  truth.cam0 = ReadTum(dataset / "gt" / "cam0.tum");
+  if (int(truth.cam0.size()) != frames) {
+    throw InputError((dataset / "gt" / "cam0.tum").string() + ": " +
+                     std::to_string(truth.cam0.size()) + " poses for " + std::to_string(frames) +
+                     " frames");
+  }
+  const fs::path objects = dataset / "gt" / "objects";
+  if (fs::is_directory(objects)) {
+    for (const auto& entry : fs::directory_iterator(objects)) {
+      if (entry.path().extension() != ".tum") continue;
+      truth.movers[std::stoi(entry.path().stem().string())] = ReadTum(entry.path());
+    }
+  }
+  return truth;
+}
+
+// The mover's pose at a time, if the trajectory has it (within a microsecond).
+std::optional<Pose3> PoseAt(const Trajectory& trajectory, double time_s) {
+  for (const StampedPose& p : trajectory) {
+    if (std::abs(p.time_s - time_s) < 1e-6) return p.pose;
+  }
+  return std::nullopt;
+}
+
+// Motion of body `instance` between frames a and b in camera coordinates (cam_b_from_cam_a),
+// and whether it moves relative to the ground.
+struct BodyMotion {
+  Pose3 cam_b_from_cam_a;
+  bool moves_in_world = false;
+};
+
+std::optional<BodyMotion> MotionOf(const Truth& truth, int instance, int a, int b,
+                                   const KeyframePairOptions& o) {
+  const Pose3 cam_b_from_world = truth.cam0[b].pose.inverse();
+  const Pose3& world_from_cam_a = truth.cam0[a].pose;
+  if (instance == 0) return BodyMotion{cam_b_from_world * world_from_cam_a, false};
+  const auto mover = truth.movers.find(instance);
+  if (mover == truth.movers.end()) return std::nullopt;
+  const auto at_a = PoseAt(mover->second, truth.cam0[a].time_s);
+  const auto at_b = PoseAt(mover->second, truth.cam0[b].time_s);
+  if (!at_a || !at_b) return std::nullopt;
+  const Pose3 world_motion = *at_b * at_a->inverse();
+  const double angle_deg = Eigen::AngleAxisd(world_motion.linear()).angle() * 180 / M_PI;
+  // Displacement of the box centre, and rotation: both small means it stood still.
+  const double shift = (at_b->translation() - at_a->translation()).norm();
+  return BodyMotion{cam_b_from_world * world_motion * world_from_cam_a,
+                    shift >= o.still_m || angle_deg >= o.still_deg};
+}
+
+struct Match {
+  int a, b;
+};
+
+// Mutual best descriptor matches among stereo features, with distance, ratio and flow gates.
+std::vector<Match> MatchFeatures(const StereoFrame& fa, const StereoFrame& fb,
+                                 const KeyframePairOptions& o) {
+  auto best_in = [&](const StereoFrame& from, int i, const StereoFrame& to) {
+    int best = -1, best_d = 1 << 30, second_d = 1 << 30;
+    for (int j = 0; j < int(to.features.size()); ++j) {
+      if (!to.features[j].HasStereo()) continue;
+      if ((to.features[j].pixel - from.features[i].pixel).norm() > o.max_flow_px) continue;
+      const int d = HammingDistance(from.features[i].descriptor, to.features[j].descriptor);
+      if (d < best_d)
+        second_d = best_d, best_d = d, best = j;
+      else if (d < second_d)
+        second_d = d;
+    }
+    const bool good = best >= 0 && best_d <= o.max_hamming && best_d < o.ratio * second_d;
+    return good ? best : -1;
+  };
+  std::vector<Match> matches;
+  for (int i = 0; i < int(fa.features.size()); ++i) {
+    if (!fa.features[i].HasStereo()) continue;
+    const int j = best_in(fa, i, fb);
+    if (j >= 0 && best_in(fb, j, fa) == i) matches.push_back({i, j});
+  }
+  return matches;
+}
+
+int InstanceAt(const Image16& instance, const Vec2& pixel) {
+  const int x = int(std::floor(pixel.x())), y = int(std::floor(pixel.y()));
+  if (x < 0 || y < 0 || x >= instance.width || y >= instance.height) return -1;
+  return instance.at(x, y);
+}
+
+SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& frontend,
+                          const Truth& truth, int a, int b, const KeyframePairOptions& o) {
+  const fs::path gt = sequence.folder() / "gt";
+  Image8 left, right;
+  sequence.Load(a, &left, &right);
+  const StereoFrame fa = frontend.Process(left, right, a, sequence.time_s(a));
+  sequence.Load(b, &left, &right);
+  const StereoFrame fb = frontend.Process(left, right, b, sequence.time_s(b));
+  const Image16 instance_a = ReadPng16(gt / "instance_0" / FrameFileName(a, ".png"));
+  const Image16 instance_b = ReadPng16(gt / "instance_0" / FrameFileName(b, ".png"));
+  const Image16 depth_a = ReadPng16(gt / "depth_0" / FrameFileName(a, ".png"));
+  const PinholeCamera& camera = sequence.rig().left;
+  SegmentationCase result;
+  result.name = "rendered/" + sequence.folder().filename().string() + "/" + std::to_string(a) +
+                "-" + std::to_string(b);
+  std::map<int, int> body_points;
+  for (const Match& m : MatchFeatures(fa, fb, o)) {
+    const FrameFeature &p = fa.features[m.a], &q = fb.features[m.b];
+    result.correspondences.push_back(StereoCorrespondence(p.point_cam, p.sigma_z_m, q.point_cam,
+                                                          q.sigma_z_m, camera.fx, o.pixel_sigma));
+    int label = InstanceAt(instance_a, p.pixel);
+    if (label != InstanceAt(instance_b, q.pixel)) label = Segmentation::kOutlier;
+    const auto motion = label >= 0 ? MotionOf(truth, label, a, b, o) : std::nullopt;
+    const int x = int(std::floor(p.pixel.x())), y = int(std::floor(p.pixel.y()));
+    if (motion && depth_a.at(x, y) > 0) {
+      const Vec3 true_point = camera.Unproject(p.pixel, depth_a.at(x, y) / 1000.0);
+      const Vec2 landed = camera.Project(motion->cam_b_from_cam_a * true_point);
+      if ((landed - q.pixel).norm() > o.truth_tolerance_px) label = Segmentation::kOutlier;
+      if (label > 0 && !motion->moves_in_world) label = 0;  // standing still: ground
+    } else {
+      label = Segmentation::kOutlier;
+    }
+    result.labels.push_back(label);
+    if (label >= 0) ++body_points[label];
+  }
+  for (int& label : result.labels) {
+    if (label >= 0 && body_points[label] < o.min_body_points) label = Segmentation::kOutlier;
+  }
+  for (const auto& [body, count] : body_points) result.motions += count >= o.min_body_points;
+  return result;
+}
+
+}  // namespace
+
+std::string KeyframePairOptions::Check() const {
+  if (interval < 1 || pairs < 1) return "interval >= 1 and pairs >= 1 expected";
+  if (max_hamming < 0 || !(ratio > 0 && ratio <= 1)) return "max_hamming >= 0, ratio in (0, 1]";
+  if (!(max_flow_px > 0 && pixel_sigma > 0 && truth_tolerance_px > 0)) {
+    return "max_flow_px, pixel_sigma and truth_tolerance_px must be > 0";
+  }
+  if (min_body_points < 3) return "min_body_points must be >= 3";
+  return "";
+}
+
+std::vector<SegmentationCase> KeyframePairCases(const fs::path& dataset,
+                                                const KeyframePairOptions& o,
+                                                const std::function<void(int, int)>& progress) {
+  if (std::string e = o.Check(); !e.empty()) throw std::invalid_argument("key-frame pairs: " + e);
+  const StereoSequence sequence(dataset);
+  const Truth truth = ReadTruth(dataset, sequence.size());
+  const StereoFrontend frontend(sequence.rig(), FrontendOptions{});
+  const int last_start = sequence.size() - 1 - o.interval;
+  if (last_start < 0) {
+    throw InputError(dataset.string() + ": " + std::to_string(sequence.size()) +
+                     " frames, fewer than one key-frame interval");
+  }
+  const int pairs = std::min(o.pairs, last_start + 1);
+  std::vector<SegmentationCase> cases;
+  for (int k = 0; k < pairs; ++k) {
+    const int a = pairs == 1 ? 0 : int(std::lround(double(k) * last_start / (pairs - 1)));
+    cases.push_back(PairCase(sequence, frontend, truth, a, a + o.interval, o));
+    if (progress) progress(k + 1, pairs);
+  }
+  return cases;
+}
+
+}  // namespace mmvo

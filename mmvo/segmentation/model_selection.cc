@@ -1,0 +1,194 @@
+#include "mmvo/segmentation/model_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mmvo {
+namespace {
+
+// Median of the chi distribution with 3 degrees of freedom (sqrt of chi-square's 2.366).
+constexpr double kChi3Median = 1.5382;
+
+// Inlier gate on the normalised residual^2 of a motion with this noise scale: adaptive, but
+// never tighter than the stated sigmas (a median scale below 1 says most points are better
+// than stated, not that the tails are).
+double Gate(const ModelSelectionOptions& o, double scale) {
+  const double gate_scale = std::max(scale, o.min_gate_scale);
+  return o.inlier_chi2 * gate_scale * gate_scale;
+}
+
+std::vector<int> Union(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> u(a);
+  u.insert(u.end(), b.begin(), b.end());
+  std::sort(u.begin(), u.end());
+  return u;
+}
+
+// Truncated (MSAC) cost of points under a motion: residual^2 capped at the gate.
+double TruncatedCost(std::span<const Correspondence> c, std::span<const int> members,
+                     const Pose3& motion, double gate) {
+  double cost = 0;
+  for (int i : members) cost += std::min(NormalisedResidual2(c[i], motion), gate);
+  return cost;
+}
+
+// Model selection between one motion for both parts and one each: how much the cost rises
+// with one motion, in units of the parts' pooled noise variance, over the BIC penalty of the
+// six parameters saved (6 ln n). At most 1: the single motion is as good; infinite when the
+// union cannot be fit.
+double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions& o,
+                 const FittedMotion& a, const FittedMotion& b) {
+  const std::vector<int> both = Union(a.members, b.members);
+  Pose3 joint;
+  if (!FitRigidMotion(c, both, &joint)) return std::numeric_limits<double>::infinity();
+  const double na = double(a.members.size()), nb = double(b.members.size());
+  const double scale = (na * a.scale + nb * b.scale) / (na + nb);
+  const double variance = scale * scale, gate = o.inlier_chi2 * variance;
+  const double separate = TruncatedCost(c, a.members, a.to_from_from, gate) +
+                          TruncatedCost(c, b.members, b.to_from_from, gate);
+  const double rise = (TruncatedCost(c, both, joint, gate) - separate) / variance;
+  return rise / (6.0 * std::log(na + nb));
+}
+
+// Merges the pair of motions that are most alike while the best pair is indistinguishable.
+void MergeAlike(std::span<const Correspondence> c, const ModelSelectionOptions& o,
+                std::vector<FittedMotion>* motions) {
+  while (motions->size() > 1) {
+    double best = std::numeric_limits<double>::infinity();
+    size_t best_a = 0, best_b = 0;
+    for (size_t a = 0; a < motions->size(); ++a) {
+      for (size_t b = a + 1; b < motions->size(); ++b) {
+        const double cost = MergeCost(c, o, (*motions)[a], (*motions)[b]);
+        if (cost < best) best = cost, best_a = a, best_b = b;
+      }
+    }
+    if (!(best <= 1.0)) return;
+    auto merged = FitRobustly(c, Union((*motions)[best_a].members, (*motions)[best_b].members), o);
+    if (!merged) return;
+    (*motions)[best_a] = std::move(*merged);
+    motions->erase(motions->begin() + best_b);
+  }
+}
+
+// Drops motions whose noise scale is far above the best one's: every rigid body is seen by the
+// same camera, so a motion that needs a much wider gate is a fit to outliers.
+void DropWide(const ModelSelectionOptions& o, std::vector<FittedMotion>* motions) {
+  double tightest = std::numeric_limits<double>::infinity();
+  for (const FittedMotion& m : *motions) tightest = std::min(tightest, m.scale);
+  std::erase_if(*motions,
+                [&](const FittedMotion& m) { return m.scale > o.max_relative_scale * tightest; });
+}
+
+// Each point to its most probable motion among those whose gate admits it (a Gaussian
+// mixture: the residual at the motion's own scale, its density's normaliser, and its share of
+// the points as prior, so an ambiguous far point goes to the larger body); motions are then
+// refitted on their points and the small ones dropped.
+void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
+              std::vector<FittedMotion>* motions) {
+  // -2 log of each motion's prior (its share of the points) and of its noise density's
+  // normaliser (3 ln scale^2), as in a Gaussian mixture.
+  std::vector<double> offset;
+  double assigned = 0;
+  for (const FittedMotion& m : *motions) assigned += double(m.members.size());
+  for (const FittedMotion& m : *motions) {
+    const double share = std::max(1.0, double(m.members.size())) / std::max(1.0, assigned);
+    offset.push_back(6 * std::log(m.scale) - 2 * std::log(share));
+  }
+  for (FittedMotion& m : *motions) m.members.clear();
+  for (int i = 0; i < int(c.size()); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    FittedMotion* owner = nullptr;
+    for (size_t k = 0; k < motions->size(); ++k) {
+      FittedMotion& m = (*motions)[k];
+      const double r2 = NormalisedResidual2(c[i], m.to_from_from);
+      if (r2 > Gate(o, m.scale)) continue;
+      const double cost = r2 / (m.scale * m.scale) + offset[k];
+      if (cost < best) best = cost, owner = &m;
+    }
+    if (owner) owner->members.push_back(i);
+  }
+  std::vector<FittedMotion> kept;
+  for (FittedMotion& m : *motions) {
+    if (int(m.members.size()) < o.min_points) continue;
+    if (!FitRigidMotion(c, m.members, &m.to_from_from)) continue;
+    m.scale = NoiseScale(c, m.members, m.to_from_from, o.min_scale);
+    kept.push_back(std::move(m));
+  }
+  *motions = std::move(kept);
+  DropWide(o, motions);
+}
+
+}  // namespace
+
+std::string ModelSelectionOptions::Check() const {
+  if (min_points < 3) return "min_points must be >= 3";
+  if (!(inlier_chi2 > 0)) return "inlier_chi2 must be > 0";
+  if (reassign_rounds < 1) return "reassign_rounds must be >= 1";
+  if (!(max_relative_scale >= 1)) return "max_relative_scale must be >= 1";
+  if (!(min_scale > 0 && min_gate_scale > 0)) return "min_scale and min_gate_scale must be > 0";
+  return "";
+}
+
+double NoiseScale(std::span<const Correspondence> c, std::span<const int> members,
+                  const Pose3& motion, double min_scale) {
+  if (members.empty()) return 1;
+  std::vector<double> r(members.size());
+  for (size_t k = 0; k < members.size(); ++k) {
+    r[k] = std::sqrt(NormalisedResidual2(c[members[k]], motion));
+  }
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return std::max(min_scale, r[r.size() / 2] / kChi3Median);
+}
+
+std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::vector<int> members,
+                                        const ModelSelectionOptions& o) {
+  FittedMotion m;
+  if (!FitRigidMotion(c, members, &m.to_from_from)) return std::nullopt;
+  for (int round = 0; round < 2; ++round) {
+    m.scale = NoiseScale(c, members, m.to_from_from, o.min_scale);
+    std::vector<int> inliers;
+    for (int i : members) {
+      if (NormalisedResidual2(c[i], m.to_from_from) <= Gate(o, m.scale)) {
+        inliers.push_back(i);
+      }
+    }
+    if (!FitRigidMotion(c, inliers, &m.to_from_from)) return std::nullopt;
+    members = std::move(inliers);
+  }
+  m.scale = NoiseScale(c, members, m.to_from_from, o.min_scale);
+  m.members = std::move(members);
+  return m;
+}
+
+Segmentation SelectModels(std::span<const Correspondence> c,
+                          const std::vector<std::vector<int>>& clusters,
+                          const ModelSelectionOptions& o) {
+  std::vector<FittedMotion> motions;
+  for (const std::vector<int>& cluster : clusters) {
+    if (int(cluster.size()) < o.min_points) continue;
+    auto fitted = FitRobustly(c, cluster, o);
+    if (fitted && int(fitted->members.size()) >= o.min_points) motions.push_back(*fitted);
+  }
+  DropWide(o, &motions);
+  MergeAlike(c, o, &motions);
+  for (int round = 0; round < o.reassign_rounds; ++round) {
+    Reassign(c, o, &motions);
+    MergeAlike(c, o, &motions);
+  }
+  // A merge trims its union at the merged scale; the last pass gives every point its owner.
+  Reassign(c, o, &motions);
+  std::sort(motions.begin(), motions.end(), [](const FittedMotion& a, const FittedMotion& b) {
+    if (a.members.size() != b.members.size()) return a.members.size() > b.members.size();
+    return a.members.front() < b.members.front();
+  });
+  Segmentation s;
+  s.labels.assign(c.size(), Segmentation::kOutlier);
+  for (const FittedMotion& m : motions) {
+    for (int i : m.members) s.labels[i] = int(s.motions.size());
+    s.motions.push_back(m.to_from_from);
+  }
+  return s;
+}
+
+}  // namespace mmvo

@@ -1,0 +1,56 @@
+// Model selection, the last step of multi-model fitting: from clusters of points to motions.
+// Each cluster's rigid motion is fitted with a robust, adaptive noise scale (the median
+// normalised residual, so there is no fixed inlier threshold in metres); two motions are
+// merged when one motion explains both parts about as well (a BIC test on the truncated
+// residuals, in units of the parts' own noise); clusters too small to be a body become
+// outliers; every point then goes to the motion that explains it best, within that motion's
+// own scale.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mmvo/segmentation/correspondence.h"
+
+namespace mmvo {
+
+struct ModelSelectionOptions {
+  int min_points = 6;             // smallest body kept as a motion [points]
+  double inlier_chi2 = 16.27;     // gate on the residual^2 in units of the model's scale
+                                  // (99.9 % of chi-square with 3 DoF)
+  int reassign_rounds = 2;        // reassign points and refit [rounds]
+  double max_relative_scale = 3;  // a motion whose noise scale exceeds the tightest motion's
+                                  // by more than this factor is a fit to outliers
+  double min_gate_scale = 1;      // the inlier gate uses at least this scale [sigma units]
+  double min_scale = 0.25;        // noise scales are at least this: the stated sigmas may be
+                                  // too large (a real camera), but a handful of points can
+                                  // fit too well by chance [sigma units]
+  std::string Check() const;      // empty when valid
+};
+
+struct FittedMotion {
+  Pose3 to_from_from = Pose3::Identity();
+  double scale = 1;          // robust noise scale of its points [sigma units]
+  std::vector<int> members;  // the points it explains
+};
+
+// Robust noise scale of `members` under `motion`: their median normalised residual over the
+// median of a chi distribution with 3 DoF (1 when the stated sigmas are right), at least
+// `min_scale`.
+double NoiseScale(std::span<const Correspondence> c, std::span<const int> members,
+                  const Pose3& motion, double min_scale);
+
+// Fits `members` with a robust refit (trimmed at the gate of its own scale). Empty when the
+// points are degenerate or fewer than 3 survive.
+std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::vector<int> members,
+                                        const ModelSelectionOptions& options);
+
+// Clusters (point indices, disjoint) to a segmentation of all `c`. Motions are ordered by
+// their number of points, most first; ties by their lowest point index.
+Segmentation SelectModels(std::span<const Correspondence> c,
+                          const std::vector<std::vector<int>>& clusters,
+                          const ModelSelectionOptions& options);
+
+}  // namespace mmvo

@@ -1,0 +1,114 @@
+#include "mmvo/segmentation/permutation_segmenter.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <tuple>
+
+namespace mmvo {
+
+std::string PermutationSegmenterOptions::Check() const {
+  for (const std::string& e : {sampling.Check(), clustering.Check(), selection.Check()}) {
+    if (!e.empty()) return e;
+  }
+  if (hypotheses < 1) return "hypotheses must be >= 1";
+  if (!(guided_share >= 0 && guided_share <= 1)) return "guided_share in [0, 1] expected";
+  if (max_rounds < 1) return "max_rounds must be >= 1";
+  return "";
+}
+
+PermutationSegmenter::PermutationSegmenter(const PermutationSegmenterOptions& options)
+    : options_(options) {
+  if (std::string e = options.Check(); !e.empty()) {
+    throw std::invalid_argument("permutation segmenter options: " + e);
+  }
+}
+
+std::vector<int> CanonicalOrder(std::span<const Correspondence> c) {
+  std::vector<int> order(c.size());
+  for (int i = 0; i < int(c.size()); ++i) order[i] = i;
+  auto key = [&](int i) {
+    const Correspondence& p = c[i];
+    return std::make_tuple(p.from.x(), p.from.y(), p.from.z(), p.to.x(), p.to.y(), p.to.z(),
+                           p.sigma);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+  return order;
+}
+
+Segmentation InOriginalOrder(const Segmentation& s, std::span<const int> order) {
+  Segmentation out;
+  out.labels.assign(order.size(), Segmentation::kOutlier);
+  for (size_t k = 0; k < order.size(); ++k) out.labels[order[k]] = s.labels[k];
+  // Renumber by first appearance so that the labels do not depend on the canonical order.
+  std::vector<int> renamed(s.motions.size(), -1);
+  for (int& label : out.labels) {
+    if (label < 0) continue;
+    if (renamed[label] < 0) {
+      renamed[label] = int(out.motions.size());
+      out.motions.push_back(s.motions[label]);
+    }
+    label = renamed[label];
+  }
+  return out;
+}
+
+std::vector<Pose3> PermutationSegmenter::Hypotheses(std::span<const Correspondence> c,
+                                                    const Segmentation* previous,
+                                                    std::mt19937& generator) const {
+  const HypothesisSampler sampler(c, options_.sampling);
+  std::vector<int> everyone(c.size());
+  for (int i = 0; i < int(c.size()); ++i) everyone[i] = i;
+  std::vector<Pose3> hypotheses;
+  auto draw = [&](std::span<const int> pool, int count) {
+    for (int seed : SpreadSeeds(pool, count, generator)) {
+      if (auto motion = sampler.Sample(seed, pool, generator)) hypotheses.push_back(*motion);
+    }
+  };
+  int global = options_.hypotheses;
+  if (previous && !previous->motions.empty()) {
+    // Guided: the motions found are hypotheses themselves, and each gets an equal share of
+    // new samples drawn among its own points, however few they are.
+    const int found = int(previous->motions.size());
+    hypotheses = previous->motions;
+    const int per_motion = int(options_.guided_share * options_.hypotheses) / found;
+    for (int m = 0; m < found; ++m) {
+      std::vector<int> members;
+      for (int i = 0; i < int(c.size()); ++i) {
+        if (previous->labels[i] == m) members.push_back(i);
+      }
+      draw(members, per_motion);
+    }
+    global = options_.hypotheses - per_motion * found;
+  }
+  draw(everyone, global);
+  return hypotheses;
+}
+
+Segmentation PermutationSegmenter::SegmentCanonical(std::span<const Correspondence> c) const {
+  Segmentation result;
+  result.labels.assign(c.size(), Segmentation::kOutlier);
+  std::mt19937 generator(options_.seed);
+  for (int round = 0; round < options_.max_rounds; ++round) {
+    const std::vector<Pose3> hypotheses = Hypotheses(c, round > 0 ? &result : nullptr, generator);
+    if (hypotheses.empty()) break;
+    const auto preferences =
+        TopRankedHypotheses(NormalisedResiduals(c, hypotheses), options_.clustering.top_k);
+    const auto clusters =
+        ClusterPreferences(preferences, int(hypotheses.size()), options_.clustering);
+    Segmentation next = SelectModels(c, clusters, options_.selection);
+    const bool stable = round > 0 && SamePartition(next.labels, result.labels);
+    result = std::move(next);
+    if (stable) break;
+  }
+  return result;
+}
+
+Segmentation PermutationSegmenter::Segment(std::span<const Correspondence> c) const {
+  const std::vector<int> order = CanonicalOrder(c);
+  std::vector<Correspondence> canonical;
+  canonical.reserve(c.size());
+  for (int i : order) canonical.push_back(c[i]);
+  return InOriginalOrder(SegmentCanonical(canonical), order);
+}
+
+}  // namespace mmvo

@@ -1,0 +1,55 @@
+// The paper's motion segmentation: multi-model fitting in permutation (preference) space.
+//  1. Sample rigid-motion hypotheses from triplets of nearby points.
+//  2. Every point ranks them by its residual in units of its own sigma; its top k form its
+//     preference (a permutation, so no inlier threshold is involved).
+//  3. Points are clustered by rank-weighted overlap of their preferences.
+//  4. Model selection: each cluster's motion with a robust, adaptive noise scale; alike
+//     motions merged, tiny clusters made outliers, points reassigned to their best motion.
+//  5. Guided rounds: new hypotheses drawn inside the motions found, then 2-4 again, until the
+//     partition stops changing.
+// Deterministic and independent of the input order: points are put in a canonical order
+// first, and the random draws come from raw mt19937 words.
+#pragma once
+
+#include <cstdint>
+
+#include "mmvo/segmentation/hypotheses.h"
+#include "mmvo/segmentation/model_selection.h"
+#include "mmvo/segmentation/preference_clustering.h"
+#include "mmvo/segmentation/segmenter.h"
+
+namespace mmvo {
+
+struct PermutationSegmenterOptions {
+  HypothesisSamplingOptions sampling;
+  PreferenceClusteringOptions clustering;
+  ModelSelectionOptions selection;
+  int hypotheses = 300;       // hypotheses per round [count]
+  double guided_share = 0.7;  // share of a guided round's hypotheses drawn inside the
+                              // motions found (the rest over all points) [0..1]
+  int max_rounds = 3;         // first round plus guided rounds, at most [rounds]
+  uint32_t seed = 1;          // hypothesis sampling
+  std::string Check() const;  // empty when valid
+};
+
+class PermutationSegmenter : public MotionSegmenter {
+ public:
+  explicit PermutationSegmenter(const PermutationSegmenterOptions& options = {});
+  std::string name() const override { return "permutation"; }
+  Segmentation Segment(std::span<const Correspondence> correspondences) const override;
+
+ private:
+  Segmentation SegmentCanonical(std::span<const Correspondence> c) const;
+  std::vector<Pose3> Hypotheses(std::span<const Correspondence> c, const Segmentation* previous,
+                                std::mt19937& generator) const;
+  PermutationSegmenterOptions options_;
+};
+
+// Indices of `c` in a canonical order (lexicographic on from, to, sigma).
+std::vector<int> CanonicalOrder(std::span<const Correspondence> c);
+
+// `s` computed on the points in `order` (s.labels[k] belongs to c[order[k]]) mapped back to
+// the original order, motions renumbered by their first point in that order.
+Segmentation InOriginalOrder(const Segmentation& s, std::span<const int> order);
+
+}  // namespace mmvo

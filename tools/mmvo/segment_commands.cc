@@ -1,0 +1,157 @@
+#include "tools/mmvo/segment_commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "mmvo/eval/keyframe_pairs.h"
+#include "mmvo/eval/segmentation_benchmark.h"
+#include "mmvo/io/text_file.h"
+#include "tools/mmvo/progress.h"
+
+namespace mmvo_cli {
+
+CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& f) {
+  CLI::App* cmd = app.add_subcommand(
+      "segment",
+      "Motion segmentation of 3D-3D correspondences: reads one per line, `x y z x' y' z'\n"
+      "[sigma]` (the same point in two frames [m], sigma its noise [m], default 0.01; `#`\n"
+      "comments allowed) and prints one label per line (-1 = outlier), then one line per\n"
+      "motion: `motion K: tx ty tz qx qy qz qw` (to = motion * from).");
+  cmd->add_option("file", f.file, "correspondence file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--method", f.method,
+                  "permutation (the paper's permutation-preference multi-model fitting),\n"
+                  "sequential_ransac or j_linkage (baselines); see docs/segmentation.md")
+      ->capture_default_str()
+      ->check(CLI::IsMember(mmvo::SegmenterNames()));
+  return cmd;
+}
+
+CLI::App* AddBenchSegmentationCommand(CLI::App& bench, BenchSegmentationFlags& f) {
+  CLI::App* cmd = bench.add_subcommand(
+      "segmentation",
+      "Misclassification, share of cases with the right number of motions, and ms per call\n"
+      "on 1000 points (one thread) of each segmentation method on seeded synthetic\n"
+      "correspondence sets: 1-6 motions, 0-30 % outliers, slightly different motions, a\n"
+      "20-point object beside a 1000-point background, an object rotating in place.");
+  cmd->add_option("--methods", f.methods, "methods to score")
+      ->capture_default_str()
+      ->check(CLI::IsMember(mmvo::SegmenterNames()));
+  cmd->add_option("--seeds", f.seeds, "variants of every kind of case")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--depth-sigma-at-1m", f.depth_sigma_at_1m,
+                  "point noise along the viewing ray at 1 m [m], growing with depth squared\n"
+                  "(0.003: 12 cm baseline, f 350 px, 0.13 px disparity noise)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--lateral-sigma-at-1m", f.lateral_sigma_at_1m,
+                  "point noise across the ray at 1 m [m], growing with depth (0.0005: 0.18 px\n"
+                  "image noise at f 350 px)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--timing-repeats", f.timing_repeats, "calls timed on 1000 points (median)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--dataset", f.datasets,
+                  "also score key-frame pairs of this rendered dataset (mmvo simulate output,\n"
+                  "e.g. paper sequence V): features by the real stereo front end, matched by\n"
+                  "descriptor; gt/ only labels them for scoring (repeatable)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--pairs", f.pairs, "key-frame pairs (5 frames apart) per dataset")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--per-case", f.per_case,
+                "also print every case: misclassification, motions found and true, ms");
+  cmd->add_option("--json", f.json,
+                  "also write methods.<name>.{mean_misclassification, worst_misclassification,\n"
+                  "worst_case, right_count_share, ms_1000_points, cases} over all cases\n"
+                  "(misclassification in percent of points), and the same per set under\n"
+                  "sets.synthetic and sets.rendered");
+  return cmd;
+}
+
+int RunSegment(const SegmentFlags& f) {
+  const std::vector<mmvo::Correspondence> correspondences = mmvo::ReadCorrespondences(f.file);
+  const mmvo::Segmentation s = mmvo::MakeSegmenter(f.method)->Segment(correspondences);
+  for (int label : s.labels) std::printf("%d\n", label);
+  for (size_t k = 0; k < s.motions.size(); ++k) {
+    const mmvo::Vec3 t = s.motions[k].translation();
+    mmvo::Quat q(s.motions[k].linear());
+    if (q.w() < 0) q.coeffs() *= -1;
+    // Round-off below the printed precision would print as "-0.000000".
+    auto clean = [](double v) { return std::abs(v) < 5e-10 ? 0.0 : v; };
+    std::printf("motion %zu: %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", k, clean(t.x()), clean(t.y()),
+                clean(t.z()), clean(q.x()), clean(q.y()), clean(q.z()), clean(q.w()));
+  }
+  return 0;
+}
+
+namespace {
+
+std::vector<mmvo::MethodScore> ScoreSet(const std::string& set,
+                                        const std::vector<mmvo::SegmentationCase>& cases,
+                                        const BenchSegmentationFlags& f) {
+  std::vector<mmvo::MethodScore> scores;
+  for (const std::string& name : f.methods) {
+    const auto method = mmvo::MakeSegmenter(name);
+    Progress progress("bench segmentation " + set + " " + name, stderr, "cases");
+    scores.push_back(mmvo::ScoreMethod(*method, cases,
+                                       [&](int done, int total) { progress.Update(done, total); }));
+    progress.Finish();
+    if (!f.per_case) continue;
+    for (const mmvo::CaseScore& c : scores.back().per_case) {
+      std::printf("%-18s %-36s %7.2f %% wrong  %d/%d motions  %7.2f ms\n", name.c_str(),
+                  c.name.c_str(), c.misclassification, c.found_motions, c.true_motions, c.ms);
+    }
+  }
+  return scores;
+}
+
+}  // namespace
+
+int RunBenchSegmentation(const BenchSegmentationFlags& f) {
+  const mmvo::BenchmarkNoise noise{f.depth_sigma_at_1m, f.lateral_sigma_at_1m};
+  std::map<std::string, std::vector<mmvo::SegmentationCase>> sets;
+  sets["synthetic"] = mmvo::SyntheticSegmentationCases(f.seeds, noise);
+  for (const std::string& dataset : f.datasets) {
+    Progress progress("key-frame pairs of " + dataset, stderr, "pairs");
+    mmvo::KeyframePairOptions options;
+    options.pairs = f.pairs;
+    auto pairs = mmvo::KeyframePairCases(
+        dataset, options, [&](int done, int total) { progress.Update(done, total); });
+    progress.Finish();
+    auto& rendered = sets["rendered"];
+    rendered.insert(rendered.end(), pairs.begin(), pairs.end());
+  }
+  std::vector<mmvo::SegmentationCase> all;
+  for (const auto& [set, cases] : sets) all.insert(all.end(), cases.begin(), cases.end());
+  nlohmann::json json;
+  for (const auto& [set, cases] : sets) {
+    std::vector<mmvo::MethodScore> scores = ScoreSet(set, cases, f);
+    std::printf("%s: %zu cases\n%s\n", set.c_str(), cases.size(),
+                mmvo::SegmentationBenchmarkTable(scores).c_str());
+    json["sets"][set] = mmvo::SegmentationBenchmarkJson(scores);
+  }
+  std::vector<mmvo::MethodScore> overall;
+  for (const std::string& name : f.methods) {
+    const auto method = mmvo::MakeSegmenter(name);
+    mmvo::MethodScore score = mmvo::ScoreMethod(*method, all);
+    score.ms_1000_points = mmvo::MillisecondsFor1000Points(*method, f.timing_repeats, noise);
+    overall.push_back(score);
+  }
+  std::printf(
+      "all %zu cases (synthetic noise at 1 m: %.4f m along the ray, %.4f m across; ms on\n"
+      "1000 synthetic points, one thread)\n%s",
+      all.size(), f.depth_sigma_at_1m, f.lateral_sigma_at_1m,
+      mmvo::SegmentationBenchmarkTable(overall).c_str());
+  if (!f.json.empty()) {
+    const nlohmann::json figures = mmvo::SegmentationBenchmarkJson(overall);
+    json["methods"] = figures["methods"];
+    json["units"] = figures["units"];
+    mmvo::WriteTextFile(f.json, json.dump(2) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace mmvo_cli
