@@ -45,3 +45,8 @@ set_tests_properties(classic_vo_gate PROPERTIES LABELS gate TIMEOUT 1200)
 add_test(NAME classic_vo_paper COMMAND classic_vo_test --gtest_filter=Paper.*
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(classic_vo_paper PROPERTIES LABELS paper TIMEOUT 3600)
+# Motion segmentation accuracy on the benchmark's synthetic cases (issue 5's acceptance).
+mmvo_test(segmentation_gate_test SOURCES segmentation_gate_test.cc
+  DEPS mmvo_eval sim_dataset sim_scenario LABELS gate TIMEOUT 900)
+target_compile_definitions(segmentation_gate_test PRIVATE
+  MMVO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/segmentation_gate")

@@ -120,30 +120,40 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
   const StereoFrame fb = frontend.Process(left, right, b, sequence.time_s(b));
   const Image16 instance_a = ReadPng16(gt / "instance_0" / FrameFileName(a, ".png"));
   const Image16 instance_b = ReadPng16(gt / "instance_0" / FrameFileName(b, ".png"));
-  const Image16 depth_a = ReadPng16(gt / "depth_0" / FrameFileName(a, ".png"));
   const PinholeCamera& camera = sequence.rig().left;
   SegmentationCase result;
   result.name = "rendered/" + sequence.folder().filename().string() + "/" + std::to_string(a) +
                 "-" + std::to_string(b);
   std::map<int, int> body_points;
+  std::map<int, std::vector<double>> separation;  // per mover: ground's residual at its points
+  const auto ground = MotionOf(truth, 0, a, b, o);
   for (const Match& m : MatchFeatures(fa, fb, o)) {
     const FrameFeature &p = fa.features[m.a], &q = fb.features[m.b];
     result.correspondences.push_back(StereoCorrespondence(p.point_cam, p.sigma_z_m, q.point_cam,
                                                           q.sigma_z_m, camera.fx, o.pixel_sigma));
+    const Correspondence& c = result.correspondences.back();
     int label = InstanceAt(instance_a, p.pixel);
     if (label != InstanceAt(instance_b, q.pixel)) label = Segmentation::kOutlier;
     const auto motion = label >= 0 ? MotionOf(truth, label, a, b, o) : std::nullopt;
-    const int x = int(std::floor(p.pixel.x())), y = int(std::floor(p.pixel.y()));
-    if (motion && depth_a.at(x, y) > 0) {
-      const Vec3 true_point = camera.Unproject(p.pixel, depth_a.at(x, y) / 1000.0);
-      const Vec2 landed = camera.Project(motion->cam_b_from_cam_a * true_point);
-      if ((landed - q.pixel).norm() > o.truth_tolerance_px) label = Segmentation::kOutlier;
-      if (label > 0 && !motion->moves_in_world) label = 0;  // standing still: ground
-    } else {
+    // The body's true motion must explain the correspondence within the stated noise: else
+    // the match or a stereo depth is wrong, and the point is an outlier for any method.
+    if (!motion || NormalisedResidual2(c, motion->cam_b_from_cam_a) > o.truth_chi2) {
       label = Segmentation::kOutlier;
+    } else if (label > 0 && !motion->moves_in_world) {
+      label = 0;  // standing still: ground
+    } else if (label > 0) {
+      const Correspondence exact{c.from, motion->cam_b_from_cam_a * c.from, c.sigma, c.sigma_ray};
+      separation[label].push_back(std::sqrt(NormalisedResidual2(exact, ground->cam_b_from_cam_a)));
     }
     result.labels.push_back(label);
     if (label >= 0) ++body_points[label];
+  }
+  for (auto& [body, residuals] : separation) {
+    std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+    if (residuals[residuals.size() / 2] >= o.observable_sigmas) continue;
+    for (int& label : result.labels) label = label == body ? 0 : label;
+    body_points[0] += body_points[body];
+    body_points.erase(body);
   }
   for (int& label : result.labels) {
     if (label >= 0 && body_points[label] < o.min_body_points) label = Segmentation::kOutlier;
@@ -157,10 +167,11 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
 std::string KeyframePairOptions::Check() const {
   if (interval < 1 || pairs < 1) return "interval >= 1 and pairs >= 1 expected";
   if (max_hamming < 0 || !(ratio > 0 && ratio <= 1)) return "max_hamming >= 0, ratio in (0, 1]";
-  if (!(max_flow_px > 0 && pixel_sigma > 0 && truth_tolerance_px > 0)) {
-    return "max_flow_px, pixel_sigma and truth_tolerance_px must be > 0";
+  if (!(max_flow_px > 0 && pixel_sigma > 0 && truth_chi2 > 0)) {
+    return "max_flow_px, pixel_sigma and truth_chi2 must be > 0";
   }
   if (min_body_points < 3) return "min_body_points must be >= 3";
+  if (!(observable_sigmas >= 0)) return "observable_sigmas must be >= 0";
   return "";
 }
 

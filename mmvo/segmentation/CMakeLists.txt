@@ -5,5 +5,6 @@ mmvo_library(mmvo_segmentation
   DEPS mmvo_geometry mmvo_io)
 mmvo_test(segmentation_test
   SOURCES correspondence_test.cc hypotheses_test.cc model_selection_test.cc
-    permutation_segmenter_test.cc preference_clustering_test.cc sequential_ransac_test.cc
+    permutation_segmenter_test.cc preference_clustering_test.cc segmenter_test.cc
+    sequential_ransac_test.cc
   DEPS mmvo_segmentation)

@@ -13,15 +13,31 @@ namespace mmvo {
 
 namespace {
 
-// Information matrix of a correspondence's difference: 1/sigma^2 across its ray, 1/sigma_ray^2
-// along it.
-Eigen::Matrix3d Information(const Correspondence& c) {
-  const double across = 1.0 / (c.sigma * c.sigma);
-  const double along = 1.0 / (c.SigmaRay() * c.SigmaRay());
-  const double range = c.to.norm();
-  if (!(range > 0) || along == across) return across * Eigen::Matrix3d::Identity();
-  const Vec3 ray = c.to / range;
-  return across * Eigen::Matrix3d::Identity() + (along - across) * ray * ray.transpose();
+// The difference to - motion * from is noisy in both key frames: half of each stated variance
+// comes from each, along that frame's own viewing ray (the first frame's turned by the
+// motion's rotation). Its covariance is sigma^2 I + h (a a' + b b') with the two rays a, b and
+// h = (sigma_ray^2 - sigma^2) / 2. Returns h / sigma^2.
+double AlongRayShare(const Correspondence& c) {
+  return 0.5 * (c.SigmaRay() * c.SigmaRay() - c.sigma * c.sigma) / (c.sigma * c.sigma);
+}
+
+Vec3 UnitOr(const Vec3& v, const Vec3& fallback) {
+  const double n = v.norm();
+  return n > 0 ? Vec3(v / n) : fallback;
+}
+
+// Information matrix (inverse covariance) of the difference under a motion's rotation, by the
+// Woodbury identity on the two rank-one terms.
+Eigen::Matrix3d Information(const Correspondence& c, const Eigen::Matrix3d& rotation) {
+  const double inverse_sigma2 = 1.0 / (c.sigma * c.sigma), q = AlongRayShare(c);
+  if (!(q > 0)) return inverse_sigma2 * Eigen::Matrix3d::Identity();
+  const Vec3 a = UnitOr(c.to, Vec3::UnitZ()), b = rotation * UnitOr(c.from, Vec3::UnitZ());
+  // inner = I / q + [a b]'[a b] = [[d, ab], [ab, d]], inverted in closed form.
+  const double d = 1 / q + 1, ab = a.dot(b), det = d * d - ab * ab;
+  const Eigen::Matrix3d removed =
+      (d * (a * a.transpose() + b * b.transpose()) - ab * (a * b.transpose() + b * a.transpose())) /
+      det;
+  return inverse_sigma2 * (Eigen::Matrix3d::Identity() - removed);
 }
 
 Eigen::Matrix3d Hat(const Vec3& v) {
@@ -74,7 +90,7 @@ void RefineAnisotropic(std::span<const Correspondence> correspondences,
       const Vec3 moved = *to_from_from * c.from;
       Eigen::Matrix<double, 3, 6> jacobian;
       jacobian << -Hat(moved), Eigen::Matrix3d::Identity();
-      const Eigen::Matrix3d information = Information(c);
+      const Eigen::Matrix3d information = Information(c, to_from_from->linear());
       normal += jacobian.transpose() * information * jacobian;
       gradient += jacobian.transpose() * information * (moved - c.to);
     }
@@ -113,11 +129,15 @@ bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<c
 
 double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from) {
   const Vec3 e = to_from_from * c.from - c.to;
-  const double total = e.squaredNorm() / (c.sigma * c.sigma);
-  const double range = c.to.norm();
-  if (!(range > 0) || c.SigmaRay() == c.sigma) return total;
-  const double along = e.dot(c.to) / range;
-  return total + along * along * (1.0 / (c.SigmaRay() * c.SigmaRay()) - 1.0 / (c.sigma * c.sigma));
+  const double inverse_sigma2 = 1.0 / (c.sigma * c.sigma), q = AlongRayShare(c);
+  if (!(q > 0)) return e.squaredNorm() * inverse_sigma2;
+  // e' Information e in closed form (see Information).
+  const Vec3 a = UnitOr(c.to, Vec3::UnitZ());
+  const Vec3 b = to_from_from.linear() * UnitOr(c.from, Vec3::UnitZ());
+  const double pa = a.dot(e), pb = b.dot(e), ab = a.dot(b);
+  const double removed = q * ((1 + q) * (pa * pa + pb * pb) - 2 * ab * q * pa * pb) /
+                         ((1 + q) * (1 + q) - ab * ab * q * q);
+  return (e.squaredNorm() - removed) * inverse_sigma2;
 }
 
 std::vector<Correspondence> ReadCorrespondences(const std::filesystem::path& path) {

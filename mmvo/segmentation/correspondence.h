@@ -13,8 +13,9 @@
 namespace mmvo {
 
 // Stereo points are much less certain along the viewing ray than across it, so the noise of
-// the position difference (to - motion * from) has two parts: `sigma` across the ray of `to`
-// (from the camera at the origin to the point) and `sigma_ray` along it.
+// the position difference (to - motion * from) has two parts: `sigma` across the viewing ray
+// and `sigma_ray` along it (the camera is at the origin of each key frame). Half of each
+// variance is taken to come from each key frame, along that frame's own ray.
 struct Correspondence {
   Vec3 from;             // point in the first key frame [m]
   Vec3 to;               // the same point in the second key frame [m]
@@ -41,8 +42,9 @@ Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const
 bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<const int> indices,
                     Pose3* to_from_from);
 
-// Squared residual of a correspondence under a motion, its parts across and along the ray in
-// units of sigma and sigma_ray (chi-square with 3 degrees of freedom for an inlier).
+// Squared Mahalanobis residual of a correspondence under a motion: the difference against its
+// covariance, sigma^2 across the rays and half of sigma_ray^2 along each key frame's ray (the
+// first one's turned by the motion). Chi-square with 3 degrees of freedom for an inlier.
 double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from);
 
 // `x y z x' y' z' [sigma [sigma_ray]]` per line, `#` comments and blank lines allowed. Throws

@@ -72,6 +72,16 @@ TEST(NormalisedResidual2, SplitsAlongAndAcrossTheRay) {
   EXPECT_NEAR(NormalisedResidual2(c, across), 4.0, 1e-9) << "(0.02 / 0.01)^2";
 }
 
+TEST(NormalisedResidual2, EachKeyFrameAddsHalfTheAlongRayVarianceOnItsOwnRay) {
+  // The point is seen straight ahead in the first key frame and straight to the right in the
+  // second: an error along x is along the second ray only, so its variance is
+  // sigma^2 + (sigma_ray^2 - sigma^2) / 2.
+  const Correspondence c{Vec3(0, 0, 5), Vec3(5, 0, 0), 0.01, 0.1};
+  const Pose3 shift(Eigen::Translation3d(5.1, 0, -5));
+  const double variance = 0.01 * 0.01 + (0.1 * 0.1 - 0.01 * 0.01) / 2;
+  EXPECT_NEAR(NormalisedResidual2(c, shift), 0.1 * 0.1 / variance, 1e-9);
+}
+
 TEST(FitRigidMotion, TooFewOrCollinearPointsHaveNoMotion) {
   std::vector<Correspondence> line;
   for (int i = 0; i < 5; ++i) line.push_back({Vec3(i, 2 * i, 3), Vec3(i, 2 * i, 3.5)});

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <nanoflann.hpp>
 
 namespace mmvo {
 namespace {
@@ -42,9 +44,43 @@ std::optional<Pose3> TriadMotion(const Correspondence& a, const Correspondence& 
   return motion;
 }
 
+namespace {
+
+// nanoflann's view of the points of the first key frame.
+struct FromPoints {
+  std::span<const Correspondence> c;
+  size_t kdtree_get_point_count() const { return c.size(); }
+  double kdtree_get_pt(size_t i, size_t axis) const { return c[i].from[int(axis)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using FromTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, FromPoints>,
+                                        FromPoints, 3, uint32_t>;
+
+}  // namespace
+
 HypothesisSampler::HypothesisSampler(std::span<const Correspondence> correspondences,
                                      const HypothesisSamplingOptions& options)
-    : c_(correspondences), options_(options) {}
+    : c_(correspondences), options_(options) {
+  // Every point's nearest neighbours, once (a k-d tree): draws over all points use them.
+  const FromPoints points{c_};
+  FromTree tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  const size_t k = std::min(c_.size(), size_t(options.neighbours) + 1);
+  std::vector<uint32_t> found(k);
+  std::vector<double> distance2(k);
+  neighbours_.resize(c_.size());
+  for (size_t i = 0; i < c_.size(); ++i) {
+    const size_t n = tree.knnSearch(c_[i].from.data(), k, found.data(), distance2.data());
+    for (size_t q = 0; q < n; ++q) {
+      if (found[q] != i) neighbours_[i].push_back(int(found[q]));
+    }
+  }
+}
 
 bool HypothesisSampler::KeepsDistances(int a, int b) const {
   const double from = (c_[a].from - c_[b].from).norm(), to = (c_[a].to - c_[b].to).norm();
@@ -56,20 +92,27 @@ bool HypothesisSampler::KeepsDistances(int a, int b) const {
 
 std::optional<Pose3> HypothesisSampler::Sample(int seed, std::span<const int> pool,
                                                std::mt19937& generator) const {
-  // The seed's nearest neighbours in the pool (in the first key frame), by brute force: pools
-  // hold at most a few thousand points and this runs once per hypothesis.
-  std::vector<std::pair<double, int>> near;
-  near.reserve(pool.size());
-  for (int j : pool) {
-    if (j != seed) near.emplace_back((c_[j].from - c_[seed].from).squaredNorm(), j);
+  // The seed's nearest neighbours in the pool (in the first key frame): precomputed for the
+  // whole set, by brute force inside a smaller pool (one cluster).
+  std::vector<int> near;
+  if (pool.size() == c_.size()) {
+    near = neighbours_[seed];
+  } else {
+    std::vector<std::pair<double, int>> by_distance;
+    by_distance.reserve(pool.size());
+    for (int j : pool) {
+      if (j != seed) by_distance.emplace_back((c_[j].from - c_[seed].from).squaredNorm(), j);
+    }
+    const int keep = std::min<int>(options_.neighbours, int(by_distance.size()));
+    std::partial_sort(by_distance.begin(), by_distance.begin() + keep, by_distance.end());
+    for (int q = 0; q < keep; ++q) near.push_back(by_distance[q].second);
   }
-  const int count = std::min<int>(options_.neighbours, int(near.size()));
+  const int count = int(near.size());
   if (count < 2) return std::nullopt;
-  std::partial_sort(near.begin(), near.begin() + count, near.end());
   for (int attempt = 0; attempt < options_.attempts_per_seed; ++attempt) {
     const int first = int(generator() % count);
     const int second = int(generator() % (count - 1));
-    const int b = near[first].second, c = near[second + (second >= first)].second;
+    const int b = near[first], c = near[second + (second >= first)];
     if (!KeepsDistances(seed, b) || !KeepsDistances(seed, c) || !KeepsDistances(b, c)) continue;
     if (!options_.weighted_fit) {
       if (auto motion = TriadMotion(c_[seed], c_[b], c_[c])) return motion;
@@ -95,35 +138,44 @@ std::vector<int> SpreadSeeds(std::span<const int> pool, int count, std::mt19937&
 ResidualMatrix NormalisedResiduals(std::span<const Correspondence> c,
                                    std::span<const Pose3> hypotheses) {
   const int n = int(c.size()), m = int(hypotheses.size());
-  Eigen::Matrix3Xf from(3, n), to(3, n), ray(3, n);
-  Eigen::RowVectorXf inverse_sigma2(n), extra_along(n);  // NormalisedResidual2's two weights
+  // Per point: position and ray in each key frame, 1 / sigma^2 and the along-ray share q of
+  // NormalisedResidual2 (its closed form, vectorised over the points).
+  Eigen::Matrix3Xf from(3, n), to(3, n), to_ray(3, n), from_ray(3, n);
+  Eigen::ArrayXf inverse_sigma2(n), q(n);
   for (int i = 0; i < n; ++i) {
     from.col(i) = c[i].from.cast<float>();
     to.col(i) = c[i].to.cast<float>();
-    const double range = c[i].to.norm();
-    ray.col(i) =
-        range > 0 ? Eigen::Vector3f((c[i].to / range).cast<float>()) : Eigen::Vector3f::Zero();
+    const double to_range = c[i].to.norm(), from_range = c[i].from.norm();
+    to_ray.col(i) = to_range > 0 ? Eigen::Vector3f((c[i].to / to_range).cast<float>())
+                                 : Eigen::Vector3f::UnitZ();
+    from_ray.col(i) = from_range > 0 ? Eigen::Vector3f((c[i].from / from_range).cast<float>())
+                                     : Eigen::Vector3f::UnitZ();
     inverse_sigma2(i) = float(1.0 / (c[i].sigma * c[i].sigma));
-    extra_along(i) = float(1.0 / (c[i].SigmaRay() * c[i].SigmaRay())) - inverse_sigma2(i);
+    q(i) = float(std::max(0.0, 0.5 * (c[i].SigmaRay() * c[i].SigmaRay() - c[i].sigma * c[i].sigma) /
+                                   (c[i].sigma * c[i].sigma)));
   }
   // Points are centred on their mean first: float keeps its precision for scenes far from
   // the camera origin.
   const Eigen::Vector3f centre = from.rowwise().mean();
   from.colwise() -= centre;
   ResidualMatrix residuals(n, m);
-  Eigen::Matrix3Xf moved(3, n);
+  Eigen::Matrix3Xf error(3, n), turned_ray(3, n);
   for (int h = 0; h < m; ++h) {
     const Eigen::Matrix3f rotation = hypotheses[h].linear().cast<float>();
     const Eigen::Vector3f shift =
         (hypotheses[h].translation() + hypotheses[h].linear() * centre.cast<double>())
             .cast<float>();
-    moved.noalias() = rotation * from;
-    moved.colwise() += shift;
-    moved -= to;
-    const Eigen::RowVectorXf along = moved.cwiseProduct(ray).colwise().sum();
-    residuals.col(h) = (moved.colwise().squaredNorm().cwiseProduct(inverse_sigma2) +
-                        along.cwiseProduct(along).cwiseProduct(extra_along))
-                           .transpose();
+    error.noalias() = rotation * from;
+    error.colwise() += shift;
+    error -= to;
+    turned_ray.noalias() = rotation * from_ray;
+    const Eigen::ArrayXf pa = error.cwiseProduct(to_ray).colwise().sum().transpose().array();
+    const Eigen::ArrayXf pb = error.cwiseProduct(turned_ray).colwise().sum().transpose().array();
+    const Eigen::ArrayXf ab = to_ray.cwiseProduct(turned_ray).colwise().sum().transpose().array();
+    const Eigen::ArrayXf removed = q * ((1 + q) * (pa * pa + pb * pb) - 2 * ab * q * pa * pb) /
+                                   ((1 + q) * (1 + q) - ab * ab * q * q);
+    residuals.col(h) =
+        ((error.colwise().squaredNorm().transpose().array() - removed) * inverse_sigma2).matrix();
   }
   return residuals;
 }

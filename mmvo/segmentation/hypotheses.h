@@ -15,7 +15,7 @@
 namespace mmvo {
 
 struct HypothesisSamplingOptions {
-  int neighbours = 10;                // the other two points come from the seed's nearest [count]
+  int neighbours = 15;                // the other two points come from the seed's nearest [count]
   double distance_gate_sigmas = 4.0;  // pairwise distances must agree within this [sigma]
   int attempts_per_seed = 4;          // draws before a seed gives up
   bool weighted_fit = false;          // solve the triplet with FitRigidMotion (uses the
@@ -43,6 +43,7 @@ class HypothesisSampler {
   bool KeepsDistances(int a, int b) const;
   std::span<const Correspondence> c_;
   HypothesisSamplingOptions options_;
+  std::vector<std::vector<int>> neighbours_;  // per point, nearest first
 };
 
 // Seeds for `count` hypotheses spread evenly over `pool`: a random order of the pool, cycled,

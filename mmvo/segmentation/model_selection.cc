@@ -10,12 +10,27 @@ namespace {
 // Median of the chi distribution with 3 degrees of freedom (sqrt of chi-square's 2.366).
 constexpr double kChi3Median = 1.5382;
 
-// Inlier gate on the normalised residual^2 of a motion with this noise scale: adaptive, but
-// never tighter than the stated sigmas (a median scale below 1 says most points are better
-// than stated, not that the tails are).
-double Gate(const ModelSelectionOptions& o, double scale) {
-  const double gate_scale = std::max(scale, o.min_gate_scale);
+// 90 % quantile of the chi distribution with 3 degrees of freedom (sqrt of 6.251).
+constexpr double kChi3Quantile90 = 2.5002;
+
+// Inlier gate on the normalised residual^2 of a motion: from its tail scale, so that a noise
+// with heavier tails than a Gaussian (pixel quantisation, a still camera) keeps its tails.
+double Gate(const ModelSelectionOptions& o, const FittedMotion& m) {
+  const double gate_scale = std::max(m.tail_scale, o.min_gate_scale);
   return o.inlier_chi2 * gate_scale * gate_scale;
+}
+
+// Sets the median and tail noise scales of `m` from its members.
+void MeasureScales(std::span<const Correspondence> c, const ModelSelectionOptions& o,
+                   FittedMotion* m) {
+  m->scale = NoiseScale(c, m->members, m->to_from_from, o.min_scale);
+  m->tail_scale = m->scale;
+  if (m->members.empty()) return;
+  std::vector<double> r;
+  for (int i : m->members) r.push_back(std::sqrt(NormalisedResidual2(c[i], m->to_from_from)));
+  const size_t q = std::min(r.size() - 1, size_t(0.9 * double(r.size())));
+  std::nth_element(r.begin(), r.begin() + q, r.end());
+  m->tail_scale = std::max(m->scale, r[q] / kChi3Quantile90);
 }
 
 std::vector<int> Union(const std::vector<int>& a, const std::vector<int>& b) {
@@ -37,8 +52,27 @@ double TruncatedCost(std::span<const Correspondence> c, std::span<const int> mem
 // with one motion, in units of the parts' pooled noise variance, over the BIC penalty of the
 // six parameters saved (6 ln n). At most 1: the single motion is as good; infinite when the
 // union cannot be fit.
+// How far apart two motions put the points of the smaller one: median over its points of the
+// distance between the two predictions, in units of the stated sigmas.
+double Separation(std::span<const Correspondence> c, const FittedMotion& a, const FittedMotion& b) {
+  const FittedMotion& small = a.members.size() < b.members.size() ? a : b;
+  const FittedMotion& large = &small == &a ? b : a;
+  std::vector<double> r;
+  for (int i : small.members) {
+    Correspondence predicted = c[i];
+    predicted.to = small.to_from_from * c[i].from;
+    r.push_back(std::sqrt(NormalisedResidual2(predicted, large.to_from_from)));
+  }
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r.empty() ? 0 : r[r.size() / 2];
+}
+
 double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions& o,
                  const FittedMotion& a, const FittedMotion& b) {
+  // Motions closer than the stated noise are one body whatever the fit says: nearby points
+  // of one surface share stereo errors, which a test assuming independent noise reads as a
+  // second motion.
+  if (Separation(c, a, b) < o.min_separation_sigmas) return 0;
   const std::vector<int> both = Union(a.members, b.members);
   Pose3 joint;
   if (!FitRigidMotion(c, both, &joint)) return std::numeric_limits<double>::infinity();
@@ -102,7 +136,7 @@ void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
     for (size_t k = 0; k < motions->size(); ++k) {
       FittedMotion& m = (*motions)[k];
       const double r2 = NormalisedResidual2(c[i], m.to_from_from);
-      if (r2 > Gate(o, m.scale)) continue;
+      if (r2 > Gate(o, m)) continue;
       const double cost = r2 / (m.scale * m.scale) + offset[k];
       if (cost < best) best = cost, owner = &m;
     }
@@ -112,7 +146,7 @@ void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
   for (FittedMotion& m : *motions) {
     if (int(m.members.size()) < o.min_points) continue;
     if (!FitRigidMotion(c, m.members, &m.to_from_from)) continue;
-    m.scale = NoiseScale(c, m.members, m.to_from_from, o.min_scale);
+    MeasureScales(c, o, &m);
     kept.push_back(std::move(m));
   }
   *motions = std::move(kept);
@@ -126,6 +160,7 @@ std::string ModelSelectionOptions::Check() const {
   if (!(inlier_chi2 > 0)) return "inlier_chi2 must be > 0";
   if (reassign_rounds < 1) return "reassign_rounds must be >= 1";
   if (!(max_relative_scale >= 1)) return "max_relative_scale must be >= 1";
+  if (!(min_separation_sigmas >= 0)) return "min_separation_sigmas must be >= 0";
   if (!(min_scale > 0 && min_gate_scale > 0)) return "min_scale and min_gate_scale must be > 0";
   return "";
 }
@@ -146,18 +181,21 @@ std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::
   FittedMotion m;
   if (!FitRigidMotion(c, members, &m.to_from_from)) return std::nullopt;
   for (int round = 0; round < 2; ++round) {
-    m.scale = NoiseScale(c, members, m.to_from_from, o.min_scale);
+    // The median scale here: a cluster may still hold points of other bodies, which would
+    // widen its tail.
+    const double gate_scale =
+        std::max(NoiseScale(c, members, m.to_from_from, o.min_scale), o.min_gate_scale);
     std::vector<int> inliers;
     for (int i : members) {
-      if (NormalisedResidual2(c[i], m.to_from_from) <= Gate(o, m.scale)) {
+      if (NormalisedResidual2(c[i], m.to_from_from) <= o.inlier_chi2 * gate_scale * gate_scale) {
         inliers.push_back(i);
       }
     }
     if (!FitRigidMotion(c, inliers, &m.to_from_from)) return std::nullopt;
     members = std::move(inliers);
   }
-  m.scale = NoiseScale(c, members, m.to_from_from, o.min_scale);
   m.members = std::move(members);
+  MeasureScales(c, o, &m);
   return m;
 }
 

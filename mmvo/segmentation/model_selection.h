@@ -17,22 +17,26 @@
 namespace mmvo {
 
 struct ModelSelectionOptions {
-  int min_points = 6;             // smallest body kept as a motion [points]
-  double inlier_chi2 = 16.27;     // gate on the residual^2 in units of the model's scale
-                                  // (99.9 % of chi-square with 3 DoF)
-  int reassign_rounds = 2;        // reassign points and refit [rounds]
-  double max_relative_scale = 3;  // a motion whose noise scale exceeds the tightest motion's
-                                  // by more than this factor is a fit to outliers
-  double min_gate_scale = 1;      // the inlier gate uses at least this scale [sigma units]
-  double min_scale = 0.25;        // noise scales are at least this: the stated sigmas may be
-                                  // too large (a real camera), but a handful of points can
-                                  // fit too well by chance [sigma units]
-  std::string Check() const;      // empty when valid
+  int min_points = 6;                // smallest body kept as a motion [points]
+  double inlier_chi2 = 16.27;        // gate on the residual^2 in units of the model's scale
+                                     // (99.9 % of chi-square with 3 DoF)
+  int reassign_rounds = 2;           // reassign points and refit [rounds]
+  double min_separation_sigmas = 2;  // motions that move the smaller one's points less than
+                                     // this apart (median, stated sigmas) are merged [sigma]
+  double max_relative_scale = 3;     // a motion whose noise scale exceeds the tightest motion's
+                                     // by more than this factor is a fit to outliers
+  double min_gate_scale = 1;         // inlier gates use at least this scale [sigma units]
+  double min_scale = 0.25;           // noise scales are at least this: the stated sigmas may be
+                                     // too large (a real camera), but a handful of points can
+                                     // fit too well by chance [sigma units]
+  std::string Check() const;         // empty when valid
 };
 
 struct FittedMotion {
   Pose3 to_from_from = Pose3::Identity();
-  double scale = 1;          // robust noise scale of its points [sigma units]
+  double scale = 1;          // robust noise scale of its points (median) [sigma units]
+  double tail_scale = 1;     // the same from the 90 % quantile, at least `scale`: sets the
+                             // inlier gate [sigma units]
   std::vector<int> members;  // the points it explains
 };
 

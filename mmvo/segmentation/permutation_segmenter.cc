@@ -1,6 +1,7 @@
 #include "mmvo/segmentation/permutation_segmenter.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <tuple>
 
@@ -12,6 +13,7 @@ std::string PermutationSegmenterOptions::Check() const {
   }
   if (hypotheses < 1) return "hypotheses must be >= 1";
   if (!(guided_share >= 0 && guided_share <= 1)) return "guided_share in [0, 1] expected";
+  if (!(explore_share > 0 && explore_share <= 1)) return "explore_share in (0, 1] expected";
   if (max_rounds < 1) return "max_rounds must be >= 1";
   return "";
 }
@@ -52,19 +54,45 @@ Segmentation InOriginalOrder(const Segmentation& s, std::span<const int> order) 
   return out;
 }
 
+namespace {
+
+// The share of points worst explained by the segmentation so far (outliers first, then by
+// residual under their motion): where a motion not found yet would hide.
+std::vector<int> PoorlyExplained(std::span<const Correspondence> c, const Segmentation& s,
+                                 double share) {
+  std::vector<std::pair<double, int>> by_residual;
+  for (int i = 0; i < int(c.size()); ++i) {
+    const double r2 = s.labels[i] < 0 ? std::numeric_limits<double>::infinity()
+                                      : NormalisedResidual2(c[i], s.motions[s.labels[i]]);
+    by_residual.push_back({-r2, i});  // worst first, ties by index
+  }
+  const size_t keep = std::max<size_t>(1, size_t(share * double(c.size())));
+  std::partial_sort(by_residual.begin(), by_residual.begin() + std::min(keep, by_residual.size()),
+                    by_residual.end());
+  std::vector<int> seeds;
+  for (size_t k = 0; k < std::min(keep, by_residual.size()); ++k) {
+    seeds.push_back(by_residual[k].second);
+  }
+  std::sort(seeds.begin(), seeds.end());
+  return seeds;
+}
+
+}  // namespace
+
 std::vector<Pose3> PermutationSegmenter::Hypotheses(std::span<const Correspondence> c,
+                                                    const HypothesisSampler& sampler,
                                                     const Segmentation* previous,
                                                     std::mt19937& generator) const {
-  const HypothesisSampler sampler(c, options_.sampling);
   std::vector<int> everyone(c.size());
   for (int i = 0; i < int(c.size()); ++i) everyone[i] = i;
   std::vector<Pose3> hypotheses;
-  auto draw = [&](std::span<const int> pool, int count) {
-    for (int seed : SpreadSeeds(pool, count, generator)) {
+  auto draw = [&](std::span<const int> seeds, std::span<const int> pool, int count) {
+    for (int seed : SpreadSeeds(seeds, count, generator)) {
       if (auto motion = sampler.Sample(seed, pool, generator)) hypotheses.push_back(*motion);
     }
   };
   int global = options_.hypotheses;
+  std::vector<int> global_seeds = everyone;
   if (previous && !previous->motions.empty()) {
     // Guided: the motions found are hypotheses themselves, and each gets an equal share of
     // new samples drawn among its own points, however few they are.
@@ -76,11 +104,12 @@ std::vector<Pose3> PermutationSegmenter::Hypotheses(std::span<const Corresponden
       for (int i = 0; i < int(c.size()); ++i) {
         if (previous->labels[i] == m) members.push_back(i);
       }
-      draw(members, per_motion);
+      draw(members, members, per_motion);
     }
     global = options_.hypotheses - per_motion * found;
+    global_seeds = PoorlyExplained(c, *previous, options_.explore_share);
   }
-  draw(everyone, global);
+  draw(global_seeds, everyone, global);
   return hypotheses;
 }
 
@@ -88,8 +117,10 @@ Segmentation PermutationSegmenter::SegmentCanonical(std::span<const Corresponden
   Segmentation result;
   result.labels.assign(c.size(), Segmentation::kOutlier);
   std::mt19937 generator(options_.seed);
+  const HypothesisSampler sampler(c, options_.sampling);
   for (int round = 0; round < options_.max_rounds; ++round) {
-    const std::vector<Pose3> hypotheses = Hypotheses(c, round > 0 ? &result : nullptr, generator);
+    const std::vector<Pose3> hypotheses =
+        Hypotheses(c, sampler, round > 0 ? &result : nullptr, generator);
     if (hypotheses.empty()) break;
     const auto preferences =
         TopRankedHypotheses(NormalisedResiduals(c, hypotheses), options_.clustering.top_k);

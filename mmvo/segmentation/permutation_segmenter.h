@@ -24,12 +24,14 @@ struct PermutationSegmenterOptions {
   HypothesisSamplingOptions sampling;
   PreferenceClusteringOptions clustering;
   ModelSelectionOptions selection;
-  int hypotheses = 300;       // hypotheses per round [count]
-  double guided_share = 0.7;  // share of a guided round's hypotheses drawn inside the
-                              // motions found (the rest over all points) [0..1]
-  int max_rounds = 3;         // first round plus guided rounds, at most [rounds]
-  uint32_t seed = 1;          // hypothesis sampling
-  std::string Check() const;  // empty when valid
+  int hypotheses = 300;         // hypotheses per round [count]
+  double guided_share = 0.7;    // share of a guided round's hypotheses drawn inside the
+                                // motions found (the rest over all points) [0..1]
+  double explore_share = 0.15;  // the rest of a guided round is seeded on this share of the
+                                // points, those worst explained so far [0..1]
+  int max_rounds = 3;           // first round plus guided rounds, at most [rounds]
+  uint32_t seed = 1;            // hypothesis sampling
+  std::string Check() const;    // empty when valid
 };
 
 class PermutationSegmenter : public MotionSegmenter {
@@ -40,8 +42,8 @@ class PermutationSegmenter : public MotionSegmenter {
 
  private:
   Segmentation SegmentCanonical(std::span<const Correspondence> c) const;
-  std::vector<Pose3> Hypotheses(std::span<const Correspondence> c, const Segmentation* previous,
-                                std::mt19937& generator) const;
+  std::vector<Pose3> Hypotheses(std::span<const Correspondence> c, const HypothesisSampler& sampler,
+                                const Segmentation* previous, std::mt19937& generator) const;
   PermutationSegmenterOptions options_;
 };
 

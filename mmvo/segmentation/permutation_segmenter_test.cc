@@ -10,19 +10,6 @@
 namespace mmvo {
 namespace {
 
-// A background seen by a camera that moves 0.2 m and turns 2 degrees, plus two boxes with
-// their own clearly different motions; stereo-like noise (along the ray 10x across).
-SyntheticSegmentationOptions ThreeMotions(double sigma_at_1m, double outliers) {
-  SyntheticSegmentationOptions o;
-  o.motions = {{400, Vec3(0, 0, 6), 3.0, Vec3(0.02, 0, -0.2), Vec3(0, 0.035, 0)},
-               {120, Vec3(-1.5, 0.3, 3), 0.4, Vec3(0.3, 0, 0.1), Vec3(0, -0.1, 0)},
-               {80, Vec3(1.2, 0.2, 4), 0.4, Vec3(-0.1, 0, 0.4), Vec3(0.05, 0.2, 0)}};
-  o.sigma_at_1m = sigma_at_1m;
-  o.lateral_sigma_at_1m = sigma_at_1m / 10;
-  o.outlier_share = outliers;
-  return o;
-}
-
 // Points whose label differs from the truth after mapping each found motion to the true
 // motion it shares most points with (outliers must be found as outliers).
 int Misclassified(const std::vector<int>& truth, const std::vector<int>& found) {
@@ -46,7 +33,7 @@ int Misclassified(const std::vector<int>& truth, const std::vector<int>& found) 
 }
 
 TEST(PermutationSegmenter, NoiseFreeMotionsAreRecoveredExactly) {
-  const auto c = MakeSyntheticCase(ThreeMotions(0.0, 0.0));
+  const auto c = MakeSyntheticCase(ThreeMotionScene(0.0, 0.0, 0.0));
   const Segmentation s = PermutationSegmenter().Segment(c.correspondences);
   ASSERT_EQ(s.motions.size(), 3u);
   EXPECT_TRUE(SamePartition(s.labels, c.labels));
@@ -56,7 +43,7 @@ TEST(PermutationSegmenter, NoiseFreeMotionsAreRecoveredExactly) {
 }
 
 TEST(PermutationSegmenter, StereoNoiseAndOutliers) {
-  const auto c = MakeSyntheticCase(ThreeMotions(0.003, 0.2));
+  const auto c = MakeSyntheticCase(ThreeMotionScene(0.003, 0.0003, 0.2));
   const Segmentation s = PermutationSegmenter().Segment(c.correspondences);
   EXPECT_EQ(s.motions.size(), 3u);
   const int wrong = Misclassified(c.labels, s.labels);
@@ -65,7 +52,7 @@ TEST(PermutationSegmenter, StereoNoiseAndOutliers) {
 }
 
 TEST(PermutationSegmenter, PointOrderAndSeedOfTheCallerDoNotMatter) {
-  const auto c = MakeSyntheticCase(ThreeMotions(0.003, 0.1));
+  const auto c = MakeSyntheticCase(ThreeMotionScene(0.003, 0.0003, 0.1));
   std::vector<int> order(c.correspondences.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = int((i * 7919) % order.size());
   std::vector<Correspondence> shuffled;
@@ -85,30 +72,8 @@ TEST(PermutationSegmenter, PointOrderAndSeedOfTheCallerDoNotMatter) {
   }
 }
 
-TEST(PermutationSegmenter, DegenerateInputGivesAClearResult) {
-  const PermutationSegmenter segmenter;
-  EXPECT_TRUE(segmenter.Segment({}).motions.empty());
-  const std::vector<Correspondence> two{{Vec3(0, 0, 1), Vec3(0, 0, 1)},
-                                        {Vec3(1, 0, 1), Vec3(1, 0, 1)}};
-  const Segmentation s2 = segmenter.Segment(two);
-  EXPECT_TRUE(s2.motions.empty());
-  EXPECT_EQ(s2.labels, (std::vector<int>{-1, -1}));
-  std::vector<Correspondence> line;
-  for (int i = 0; i < 30; ++i) line.push_back({Vec3(0.1 * i, 0, 2), Vec3(0.1 * i, 0, 2.2)});
-  const Segmentation s3 = segmenter.Segment(line);
-  EXPECT_TRUE(s3.motions.empty()) << "collinear points fix no rotation";
-  EXPECT_EQ(s3.labels, std::vector<int>(30, -1));
-  SyntheticSegmentationOptions one;
-  one.motions = {{100, Vec3(0, 0, 3), 1.0, Vec3(0, 0, -0.1), Vec3(0, 0.02, 0)}};
-  one.sigma_at_1m = 0.003;
-  const auto c = MakeSyntheticCase(one);
-  const Segmentation s1 = segmenter.Segment(c.correspondences);
-  ASSERT_EQ(s1.motions.size(), 1u);
-  EXPECT_EQ(std::count(s1.labels.begin(), s1.labels.end(), 0), 100);
-}
-
 TEST(PermutationSegmenter, TwoInstancesGiveTheSameBytes) {
-  const auto c = MakeSyntheticCase(ThreeMotions(0.003, 0.1));
+  const auto c = MakeSyntheticCase(ThreeMotionScene(0.003, 0.0003, 0.1));
   const Segmentation a = PermutationSegmenter().Segment(c.correspondences);
   const Segmentation b = PermutationSegmenter().Segment(c.correspondences);
   EXPECT_EQ(a.labels, b.labels);
@@ -128,18 +93,10 @@ TEST(PermutationSegmenter, OptionsAreChecked) {
 }
 
 TEST(JLinkage, NoiseFreeMotionsAreRecoveredExactly) {
-  const auto c = MakeSyntheticCase(ThreeMotions(0.0, 0.0));
+  const auto c = MakeSyntheticCase(ThreeMotionScene(0.0, 0.0, 0.0));
   const Segmentation s = JLinkage().Segment(c.correspondences);
   ASSERT_EQ(s.motions.size(), 3u);
   EXPECT_TRUE(SamePartition(s.labels, c.labels));
-}
-
-TEST(JLinkage, DegenerateInputGivesAClearResult) {
-  const JLinkage j;
-  EXPECT_TRUE(j.Segment({}).motions.empty());
-  std::vector<Correspondence> line;
-  for (int i = 0; i < 30; ++i) line.push_back({Vec3(0.1 * i, 0, 2), Vec3(0.1 * i, 0, 2.2)});
-  EXPECT_TRUE(j.Segment(line).motions.empty());
 }
 
 }  // namespace

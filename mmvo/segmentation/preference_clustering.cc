@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 
 namespace mmvo {
@@ -29,7 +30,7 @@ std::vector<Edge> SimilarityGraph(const std::vector<std::vector<int>>& preferenc
   const int k = preferences.empty() ? 0 : int(preferences[0].size());
   const std::vector<float> w = RankWeights(k);
   const int probe = std::min(o.probe_ranks, k);
-  const int max_candidates = 8 * o.graph_neighbours;
+  const int max_candidates = 4 * o.graph_neighbours;
   std::vector<std::vector<int>> users(hypotheses);  // by rank, then by point
   for (int r = 0; r < probe; ++r) {
     for (int i = 0; i < n; ++i) users[preferences[i][r]].push_back(i);
@@ -65,11 +66,8 @@ std::vector<Edge> SimilarityGraph(const std::vector<std::vector<int>>& preferenc
     for (const auto& [minus_similarity, j] : scored) seen[j] = 0;
     for (int r = 0; r < k; ++r) weight_of[preferences[i][r]] = 0.f;
   }
-  std::sort(edges.begin(), edges.end(),
-            [](const Edge& x, const Edge& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  edges.erase(std::unique(edges.begin(), edges.end(),
-                          [](const Edge& x, const Edge& y) { return x.a == y.a && x.b == y.b; }),
-              edges.end());
+  // A pair found from both ends appears twice; union-find and the linkage's adjacency lists
+  // do not mind.
   return edges;
 }
 
@@ -221,12 +219,24 @@ std::vector<std::vector<int>> TopRankedHypotheses(const ResidualMatrix& residual
   const int n = int(residuals.rows()), m = int(residuals.cols());
   const int k = std::min(top_k, m);
   std::vector<std::vector<int>> top(n);
-  std::vector<std::pair<float, int>> row(m);
+  std::vector<float> value(k);
+  std::vector<int> hypothesis(k);
   for (int i = 0; i < n; ++i) {
-    for (int h = 0; h < m; ++h) row[h] = {residuals(i, h), h};
-    std::partial_sort(row.begin(), row.begin() + k, row.end());
-    top[i].resize(k);
-    for (int r = 0; r < k; ++r) top[i][r] = row[r].second;
+    // Insertion into a sorted list of the k best: after the first few, almost every residual
+    // is rejected by one comparison. Strict comparisons keep ties in index order.
+    const float* row = residuals.data() + size_t(i) * m;
+    int count = 0;
+    for (int h = 0; h < m; ++h) {
+      const float v = row[h] == row[h] ? row[h] : std::numeric_limits<float>::infinity();
+      if (count == k && !(v < value[k - 1])) continue;
+      int at = count < k ? count++ : k - 1;
+      while (at > 0 && v < value[at - 1]) {
+        value[at] = value[at - 1], hypothesis[at] = hypothesis[at - 1];
+        --at;
+      }
+      value[at] = v, hypothesis[at] = h;
+    }
+    top[i].assign(hypothesis.begin(), hypothesis.begin() + k);
   }
   return top;
 }

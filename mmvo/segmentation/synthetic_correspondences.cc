@@ -67,4 +67,16 @@ SyntheticSegmentationCase MakeSyntheticCase(const SyntheticSegmentationOptions& 
   return result;
 }
 
+SyntheticSegmentationOptions ThreeMotionScene(double sigma_at_1m, double lateral_sigma_at_1m,
+                                              double outlier_share) {
+  SyntheticSegmentationOptions o;
+  o.motions = {{400, Vec3(0, 0, 6), 3.0, Vec3(0.02, 0, -0.2), Vec3(0, 0.035, 0)},
+               {120, Vec3(-1.5, 0.3, 3), 0.4, Vec3(0.3, 0, 0.1), Vec3(0, -0.1, 0)},
+               {80, Vec3(1.2, 0.2, 4), 0.4, Vec3(-0.1, 0, 0.4), Vec3(0.05, 0.2, 0)}};
+  o.sigma_at_1m = sigma_at_1m;
+  o.lateral_sigma_at_1m = lateral_sigma_at_1m;
+  o.outlier_share = outlier_share;
+  return o;
+}
+
 }  // namespace mmvo

@@ -35,4 +35,9 @@ struct SyntheticSegmentationCase {
 
 SyntheticSegmentationCase MakeSyntheticCase(const SyntheticSegmentationOptions& options);
 
+// The tests' standard scene: a background (400 points, 3-9 m) seen by a camera that moves
+// 0.2 m and turns 2 degrees, plus two boxes (120 and 80 points) with clearly different motions.
+SyntheticSegmentationOptions ThreeMotionScene(double sigma_at_1m, double lateral_sigma_at_1m,
+                                              double outlier_share);
+
 }  // namespace mmvo

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "mmvo/eval/keyframe_pairs.h"
@@ -10,6 +11,8 @@
 #include "tools/mmvo/progress.h"
 
 namespace mmvo_cli {
+
+namespace fs = std::filesystem;
 
 CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& f) {
   CLI::App* cmd = app.add_subcommand(
@@ -61,13 +64,19 @@ CLI::App* AddBenchSegmentationCommand(CLI::App& bench, BenchSegmentationFlags& f
   cmd->add_option("--pairs", f.pairs, "key-frame pairs (5 frames apart) per dataset")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--observable-sigmas", f.observable_sigmas,
+                  "in key-frame pairs, a mover whose true motion differs from the ground's by\n"
+                  "less than this many stated sigmas at its points (median) is scored as ground\n"
+                  "(0: every moving box is a motion to find)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--per-case", f.per_case,
                 "also print every case: misclassification, motions found and true, ms");
   cmd->add_option("--json", f.json,
                   "also write methods.<name>.{mean_misclassification, worst_misclassification,\n"
                   "worst_case, right_count_share, ms_1000_points, cases} over all cases\n"
                   "(misclassification in percent of points), and the same per set under\n"
-                  "sets.synthetic and sets.rendered");
+                  "sets.synthetic and sets.rendered:<dataset folder name>");
   return cmd;
 }
 
@@ -118,28 +127,35 @@ int RunBenchSegmentation(const BenchSegmentationFlags& f) {
     Progress progress("key-frame pairs of " + dataset, stderr, "pairs");
     mmvo::KeyframePairOptions options;
     options.pairs = f.pairs;
+    options.observable_sigmas = f.observable_sigmas;
     auto pairs = mmvo::KeyframePairCases(
         dataset, options, [&](int done, int total) { progress.Update(done, total); });
     progress.Finish();
-    auto& rendered = sets["rendered"];
-    rendered.insert(rendered.end(), pairs.begin(), pairs.end());
+    sets["rendered:" + fs::path(dataset).filename().string()] = std::move(pairs);
   }
   std::vector<mmvo::SegmentationCase> all;
   for (const auto& [set, cases] : sets) all.insert(all.end(), cases.begin(), cases.end());
+  // Time is measured once per method, on the 1000-point case, and shown in every table.
+  std::map<std::string, double> ms;
+  for (const std::string& name : f.methods) {
+    ms[name] = mmvo::MillisecondsFor1000Points(*mmvo::MakeSegmenter(name), f.timing_repeats, noise);
+  }
+  auto timed = [&](std::vector<mmvo::MethodScore> scores) {
+    for (mmvo::MethodScore& s : scores) s.ms_1000_points = ms[s.method];
+    return scores;
+  };
   nlohmann::json json;
   for (const auto& [set, cases] : sets) {
-    std::vector<mmvo::MethodScore> scores = ScoreSet(set, cases, f);
+    const std::vector<mmvo::MethodScore> scores = timed(ScoreSet(set, cases, f));
     std::printf("%s: %zu cases\n%s\n", set.c_str(), cases.size(),
                 mmvo::SegmentationBenchmarkTable(scores).c_str());
     json["sets"][set] = mmvo::SegmentationBenchmarkJson(scores);
   }
   std::vector<mmvo::MethodScore> overall;
   for (const std::string& name : f.methods) {
-    const auto method = mmvo::MakeSegmenter(name);
-    mmvo::MethodScore score = mmvo::ScoreMethod(*method, all);
-    score.ms_1000_points = mmvo::MillisecondsFor1000Points(*method, f.timing_repeats, noise);
-    overall.push_back(score);
+    overall.push_back(mmvo::ScoreMethod(*mmvo::MakeSegmenter(name), all));
   }
+  overall = timed(overall);
   std::printf(
       "all %zu cases (synthetic noise at 1 m: %.4f m along the ray, %.4f m across; ms on\n"
       "1000 synthetic points, one thread)\n%s",

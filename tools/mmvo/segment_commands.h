@@ -21,6 +21,7 @@ struct BenchSegmentationFlags {
   int timing_repeats = 9;
   std::vector<std::string> datasets;
   int pairs = 30;
+  double observable_sigmas = 2;
   std::string json;
   bool per_case = false;
 };
