@@ -4,7 +4,7 @@
 //   misclassification at most 2 %, the right number of motions in at least 95 % of the cases,
 //   and no worse on average than either baseline.
 // - Rendered: key-frame pairs of the first 240 frames of paper sequence V (simulated here):
-//   no worse than either baseline, and a regression bound of 3.5 % (2.33 % when it was set).
+//   no worse than either baseline, and a regression bound of 3.5 % (2.21 % when it was set).
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -35,7 +35,12 @@ Truth ReadTruth(const fs::path& dataset, int frames) {
   if (fs::is_directory(objects)) {
     for (const auto& entry : fs::directory_iterator(objects)) {
       if (entry.path().extension() != ".tum") continue;
-      truth.movers[std::stoi(entry.path().stem().string())] = ReadTum(entry.path());
+      const std::string stem = entry.path().stem().string();
+      if (stem.empty() || stem.size() > 5 ||
+          !std::all_of(stem.begin(), stem.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+        throw InputError(entry.path().string() + ": expected <instance id>.tum");
+      }
+      truth.movers[std::stoi(stem)] = ReadTum(entry.path());
     }
   }
   return truth;
@@ -151,8 +156,15 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
   for (auto& [body, residuals] : separation) {
     std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
     if (residuals[residuals.size() / 2] >= o.observable_sigmas) continue;
-    for (int& label : result.labels) label = label == body ? 0 : label;
-    body_points[0] += body_points[body];
+    // Scored as ground: each point must then fit the ground's motion like any ground point.
+    for (size_t i = 0; i < result.labels.size(); ++i) {
+      if (result.labels[i] != body) continue;
+      const bool fits =
+          NormalisedResidual2(result.correspondences[i], ground->cam_b_from_cam_a) <= o.truth_chi2;
+      result.labels[i] = fits ? 0 : Segmentation::kOutlier;
+      --body_points[body];
+      if (fits) ++body_points[0];
+    }
     body_points.erase(body);
   }
   for (int& label : result.labels) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <stdexcept>
 
 #include "mmvo/eval/hungarian.h"
 #include "mmvo/io/stopwatch.h"
@@ -131,6 +132,10 @@ std::vector<SegmentationCase> SyntheticSegmentationCases(int seeds, const Benchm
 }
 
 double MisclassificationPercent(std::span<const int> truth, std::span<const int> found) {
+  if (truth.size() != found.size()) {
+    throw std::invalid_argument("misclassification: " + std::to_string(found.size()) +
+                                " labels for " + std::to_string(truth.size()) + " points");
+  }
   if (truth.empty()) return 0;
   std::map<int, int> found_row, truth_column;
   for (size_t i = 0; i < truth.size(); ++i) {
@@ -191,7 +196,10 @@ double MillisecondsFor1000Points(const MotionSegmenter& method, int repeats,
     const auto start = std::chrono::steady_clock::now();
     const Segmentation s = method.Segment(c.correspondences);
     ms.push_back(MsSince(start));
-    if (s.labels.size() != c.correspondences.size()) ms.back() = NAN;
+    if (s.labels.size() != c.correspondences.size()) {
+      throw std::logic_error(method.name() + " returned " + std::to_string(s.labels.size()) +
+                             " labels for " + std::to_string(c.correspondences.size()) + " points");
+    }
   }
   std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
   return ms[ms.size() / 2];

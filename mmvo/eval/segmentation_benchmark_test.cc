@@ -25,6 +25,7 @@ TEST(MisclassificationPercent, CountsPointsOutsideTheBestMatching) {
   EXPECT_DOUBLE_EQ(
       MisclassificationPercent(truth, std::vector<int>{0, 0, 2, 2, 1, 1, 1, 1, -1, -1}), 20.0)
       << "a split: the smaller piece is wrong";
+  EXPECT_THROW(MisclassificationPercent(truth, std::vector<int>{0, 1}), std::invalid_argument);
 }
 
 TEST(SyntheticSegmentationCases, AreSeededAndCoverEveryKind) {

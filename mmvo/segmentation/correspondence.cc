@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "mmvo/io/input_error.h"
 
@@ -107,8 +108,24 @@ void RefineAnisotropic(std::span<const Correspondence> correspondences,
 
 }  // namespace
 
+void CheckCorrespondences(std::span<const Correspondence> correspondences) {
+  for (size_t i = 0; i < correspondences.size(); ++i) {
+    const Correspondence& c = correspondences[i];
+    const bool finite = c.from.allFinite() && c.to.allFinite() && std::isfinite(c.sigma_ray);
+    if (!finite || !(c.sigma > 0 && std::isfinite(c.sigma)) || !(c.sigma_ray >= 0)) {
+      throw std::invalid_argument("correspondence " + std::to_string(i) +
+                                  ": finite coordinates, sigma > 0 and sigma_ray >= 0 expected");
+    }
+  }
+}
+
 Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const Vec3& to,
                                     double to_sigma_z, double fx, double pixel_sigma) {
+  if (!(from.z() > 0 && to.z() > 0 && fx > 0 && pixel_sigma > 0)) {
+    throw std::invalid_argument(
+        "stereo correspondence: points in front of the camera, fx > 0 and pixel_sigma > 0 "
+        "expected");
+  }
   const double from_across = from.z() * pixel_sigma / fx, to_across = to.z() * pixel_sigma / fx;
   Correspondence c{from, to};
   c.sigma = std::sqrt(from_across * from_across + to_across * to_across);
@@ -131,13 +148,15 @@ double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from) {
   const Vec3 e = to_from_from * c.from - c.to;
   const double inverse_sigma2 = 1.0 / (c.sigma * c.sigma), q = AlongRayShare(c);
   if (!(q > 0)) return e.squaredNorm() * inverse_sigma2;
-  // e' Information e in closed form (see Information).
+  // e' Information e in closed form: the covariance is diagonal in the directions of a + b
+  // and a - b, with variances sigma^2 (1 + q (1 +- a.b)), and sigma^2 normal to both. Each
+  // term below is the part of |e|^2 along one of them that its larger variance forgives.
   const Vec3 a = UnitOr(c.to, Vec3::UnitZ());
   const Vec3 b = to_from_from.linear() * UnitOr(c.from, Vec3::UnitZ());
   const double pa = a.dot(e), pb = b.dot(e), ab = a.dot(b);
-  const double removed = q * ((1 + q) * (pa * pa + pb * pb) - 2 * ab * q * pa * pb) /
-                         ((1 + q) * (1 + q) - ab * ab * q * q);
-  return (e.squaredNorm() - removed) * inverse_sigma2;
+  const double forgiven = q * ((pa + pb) * (pa + pb) / (2 * (1 + q * (1 + ab))) +
+                               (pa - pb) * (pa - pb) / (2 * (1 + q * (1 - ab))));
+  return std::max(0.0, e.squaredNorm() - forgiven) * inverse_sigma2;
 }
 
 std::vector<Correspondence> ReadCorrespondences(const std::filesystem::path& path) {

@@ -30,9 +30,14 @@ struct Segmentation {
   std::vector<Pose3> motions;  // to_from_from of each motion: to = motion * from
 };
 
+// Throws std::invalid_argument naming the first correspondence with a non-finite coordinate
+// or a sigma that is not finite and positive (sigma_ray may be 0: isotropic).
+void CheckCorrespondences(std::span<const Correspondence> correspondences);
+
 // A correspondence of two stereo-triangulated points (each in its key frame's left camera):
 // across the ray each point is uncertain by its depth times pixel_sigma / fx, along the ray by
-// its depth sigma; the two key frames' variances add.
+// its depth sigma; the two key frames' variances add. Throws std::invalid_argument for a point
+// not in front of the camera, fx <= 0 or pixel_sigma <= 0.
 Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const Vec3& to,
                                     double to_sigma_z, double fx, double pixel_sigma);
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "mmvo/io/input_error.h"
@@ -80,6 +81,24 @@ TEST(NormalisedResidual2, EachKeyFrameAddsHalfTheAlongRayVarianceOnItsOwnRay) {
   const Pose3 shift(Eigen::Translation3d(5.1, 0, -5));
   const double variance = 0.01 * 0.01 + (0.1 * 0.1 - 0.01 * 0.01) / 2;
   EXPECT_NEAR(NormalisedResidual2(c, shift), 0.1 * 0.1 / variance, 1e-9);
+}
+
+TEST(CheckCorrespondences, RefusesNonFiniteCoordinatesAndSigmas) {
+  std::vector<Correspondence> c{{Vec3(0, 0, 1), Vec3(0, 0, 1)}, {Vec3(1, 0, 1), Vec3(1, 0, 1)}};
+  EXPECT_NO_THROW(CheckCorrespondences(c));
+  c[1].sigma = 0;
+  EXPECT_THROW(CheckCorrespondences(c), std::invalid_argument);
+  c[1].sigma = 0.01;
+  c[1].to.x() = std::nan("");
+  EXPECT_THROW(CheckCorrespondences(c), std::invalid_argument);
+}
+
+TEST(StereoCorrespondence, AddsTheTwoKeyFramesVariances) {
+  const Correspondence c = StereoCorrespondence(Vec3(0, 0, 3), 0.03, Vec3(0, 0, 4), 0.04, 300, 0.3);
+  EXPECT_NEAR(c.sigma_ray, 0.05, 1e-12);
+  EXPECT_NEAR(c.sigma, std::hypot(3 * 0.3 / 300, 4 * 0.3 / 300), 1e-12);
+  EXPECT_THROW(StereoCorrespondence(Vec3(0, 0, 0), 0.03, Vec3(0, 0, 4), 0.04, 300, 0.3),
+               std::invalid_argument);
 }
 
 TEST(FitRigidMotion, TooFewOrCollinearPointsHaveNoMotion) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <nanoflann.hpp>
+#include <stdexcept>
 
 namespace mmvo {
 namespace {
@@ -66,6 +67,9 @@ using FromTree =
 HypothesisSampler::HypothesisSampler(std::span<const Correspondence> correspondences,
                                      const HypothesisSamplingOptions& options)
     : c_(correspondences), options_(options) {
+  if (std::string e = options.Check(); !e.empty()) {
+    throw std::invalid_argument("hypothesis sampling options: " + e);
+  }
   // Every point's nearest neighbours, once (a k-d tree): draws over all points use them.
   const FromPoints points{c_};
   FromTree tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -138,8 +142,8 @@ std::vector<int> SpreadSeeds(std::span<const int> pool, int count, std::mt19937&
 ResidualMatrix NormalisedResiduals(std::span<const Correspondence> c,
                                    std::span<const Pose3> hypotheses) {
   const int n = int(c.size()), m = int(hypotheses.size());
-  // Per point: position and ray in each key frame, 1 / sigma^2 and the along-ray share q of
-  // NormalisedResidual2 (its closed form, vectorised over the points).
+  // Per point: position and ray in each key frame, 1 / sigma^2 and the along-ray share q
+  // (see NormalisedResidual2).
   Eigen::Matrix3Xf from(3, n), to(3, n), to_ray(3, n), from_ray(3, n);
   Eigen::ArrayXf inverse_sigma2(n), q(n);
   for (int i = 0; i < n; ++i) {
@@ -169,13 +173,19 @@ ResidualMatrix NormalisedResiduals(std::span<const Correspondence> c,
     error.colwise() += shift;
     error -= to;
     turned_ray.noalias() = rotation * from_ray;
+    // The covariance sigma^2 (I + q (a a' + b b')) is diagonal in u1 ~ a + b and u2 ~ a - b
+    // (and their normal), with variances sigma^2 (1 + q (1 +- a.b)) and sigma^2. With
+    // e.(a +- b) = pa +- pb the residual is |e|^2 minus, per axis, the part its larger variance
+    // forgives. Each part is at most |e|^2, so float loses only its own precision of |e|^2
+    // (the Woodbury form lost (sigma_ray / sigma)^2 times more).
     const Eigen::ArrayXf pa = error.cwiseProduct(to_ray).colwise().sum().transpose().array();
     const Eigen::ArrayXf pb = error.cwiseProduct(turned_ray).colwise().sum().transpose().array();
     const Eigen::ArrayXf ab = to_ray.cwiseProduct(turned_ray).colwise().sum().transpose().array();
-    const Eigen::ArrayXf removed = q * ((1 + q) * (pa * pa + pb * pb) - 2 * ab * q * pa * pb) /
-                                   ((1 + q) * (1 + q) - ab * ab * q * q);
+    const Eigen::ArrayXf forgiven = q * ((pa + pb).square() / (2 * (1 + q * (1 + ab))) +
+                                         (pa - pb).square() / (2 * (1 + q * (1 - ab))));
     residuals.col(h) =
-        ((error.colwise().squaredNorm().transpose().array() - removed) * inverse_sigma2).matrix();
+        ((error.colwise().squaredNorm().transpose().array() - forgiven).max(0.f) * inverse_sigma2)
+            .matrix();
   }
   return residuals;
 }

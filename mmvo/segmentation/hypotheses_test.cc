@@ -59,7 +59,11 @@ TEST(SpreadSeeds, EveryPointSeedsAboutEqually) {
 
 TEST(NormalisedResiduals, MatchesTheDoublePrecisionResidual) {
   auto c = TwoMotions(0.003);
-  for (size_t i = 0; i < c.correspondences.size(); ++i) c.correspondences[i].sigma_ray = 0.05;
+  // Along-ray sigmas up to 200 times the cross-ray one: the float form must not cancel.
+  for (size_t i = 0; i < c.correspondences.size(); ++i) {
+    c.correspondences[i].sigma = 0.001;
+    c.correspondences[i].sigma_ray = 0.001 * (1 + i % 200);
+  }
   const std::vector<Pose3> hypotheses{c.motions[0], c.motions[1], Pose3::Identity()};
   const ResidualMatrix r = NormalisedResiduals(c.correspondences, hypotheses);
   ASSERT_EQ(r.rows(), long(c.correspondences.size()));

@@ -113,6 +113,7 @@ JLinkage::JLinkage(const JLinkageOptions& options) : options_(options) {
 }
 
 Segmentation JLinkage::Segment(std::span<const Correspondence> input) const {
+  CheckCorrespondences(input);
   const std::vector<int> order = CanonicalOrder(input);
   std::vector<Correspondence> c;
   for (int i : order) c.push_back(input[i]);

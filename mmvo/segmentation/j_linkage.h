@@ -17,7 +17,7 @@ namespace mmvo {
 struct JLinkageOptions {
   HypothesisSamplingOptions sampling{.neighbours = 40, .weighted_fit = true};
   int hypotheses = 1000;       // hypotheses sampled [count]
-  double chi2_inlier = 11.34;  // 99 % of chi-square with 3 DoF
+  double chi2_inlier = 16.27;  // 99.9 % of chi-square with 3 DoF (the permutation method's)
   int min_points = 6;          // smallest cluster kept as a motion [points]
   uint32_t seed = 1;           // hypothesis sampling
   std::string Check() const;   // empty when valid

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace mmvo {
 namespace {
@@ -202,6 +203,9 @@ std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::
 Segmentation SelectModels(std::span<const Correspondence> c,
                           const std::vector<std::vector<int>>& clusters,
                           const ModelSelectionOptions& o) {
+  if (std::string e = o.Check(); !e.empty()) {
+    throw std::invalid_argument("model selection options: " + e);
+  }
   std::vector<FittedMotion> motions;
   for (const std::vector<int>& cluster : clusters) {
     if (int(cluster.size()) < o.min_points) continue;

@@ -31,7 +31,7 @@ std::vector<int> CanonicalOrder(std::span<const Correspondence> c) {
   auto key = [&](int i) {
     const Correspondence& p = c[i];
     return std::make_tuple(p.from.x(), p.from.y(), p.from.z(), p.to.x(), p.to.y(), p.to.z(),
-                           p.sigma);
+                           p.sigma, p.sigma_ray);
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
   return order;
@@ -135,6 +135,7 @@ Segmentation PermutationSegmenter::SegmentCanonical(std::span<const Corresponden
 }
 
 Segmentation PermutationSegmenter::Segment(std::span<const Correspondence> c) const {
+  CheckCorrespondences(c);
   const std::vector<int> order = CanonicalOrder(c);
   std::vector<Correspondence> canonical;
   canonical.reserve(c.size());

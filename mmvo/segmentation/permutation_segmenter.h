@@ -47,7 +47,7 @@ class PermutationSegmenter : public MotionSegmenter {
   PermutationSegmenterOptions options_;
 };
 
-// Indices of `c` in a canonical order (lexicographic on from, to, sigma).
+// Indices of `c` in a canonical order (lexicographic on from, to, sigma, sigma_ray).
 std::vector<int> CanonicalOrder(std::span<const Correspondence> c);
 
 // `s` computed on the points in `order` (s.labels[k] belongs to c[order[k]]) mapped back to

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <stdexcept>
 
 namespace mmvo {
 namespace {
@@ -21,9 +22,9 @@ struct Edge {
 };
 
 // Each point linked to its `neighbours` most alike points. Candidates are the points that
-// have one of its first `probe` hypotheses among their own first `probe`, nearest in rank
-// first and at most `max_candidates` of them (an inverted index over the top ranks, so the cost
-// stays linear); candidates are then scored exactly.
+// have one of its first `probe` hypotheses among their own first `probe` (an inverted index
+// over the top ranks), about `max_candidates` of them so that the cost stays linear; they are
+// then scored exactly.
 std::vector<Edge> SimilarityGraph(const std::vector<std::vector<int>>& preferences, int hypotheses,
                                   const PreferenceClusteringOptions& o) {
   const int n = int(preferences.size());
@@ -48,13 +49,19 @@ std::vector<Edge> SimilarityGraph(const std::vector<std::vector<int>>& preferenc
     for (int r = 0; r < k; ++r) weight_of[preferences[i][r]] = w[r];
     scored.clear();
     for (int r = 0; r < probe && int(scored.size()) < max_candidates; ++r) {
-      for (int j : users[preferences[i][r]]) {
+      // Each probe hypothesis offers an equal share of the candidates. A long list (a motion
+      // found in an earlier round is in the top ranks of all its points) is sampled at an even
+      // stride, with an offset that varies by point, so no part of the scene is favoured.
+      const std::vector<int>& list = users[preferences[i][r]];
+      const int share = (max_candidates + probe - 1) / probe;
+      const int stride = std::max<int>(1, int(list.size()) / share);
+      for (int t = (i * 7919) % stride; t < int(list.size()); t += stride) {
+        const int j = list[t];
         if (j == i || seen[j]) continue;
         seen[j] = 1;
         float overlap = 0.f;
         for (int s = 0; s < k; ++s) overlap += weight_of[preferences[j][s]] * w[s];
         scored.push_back({-overlap / norm2, j});  // most alike first, ties by index
-        if (int(scored.size()) >= max_candidates) break;
       }
     }
     const int keep = std::min<int>(o.graph_neighbours, int(scored.size()));
@@ -216,6 +223,7 @@ std::string PreferenceClusteringOptions::Check() const {
 }
 
 std::vector<std::vector<int>> TopRankedHypotheses(const ResidualMatrix& residuals, int top_k) {
+  if (top_k < 1) throw std::invalid_argument("top_k must be >= 1");
   const int n = int(residuals.rows()), m = int(residuals.cols());
   const int k = std::min(top_k, m);
   std::vector<std::vector<int>> top(n);
@@ -242,6 +250,9 @@ std::vector<std::vector<int>> TopRankedHypotheses(const ResidualMatrix& residual
 }
 
 double PreferenceSimilarity(std::span<const int> a, std::span<const int> b, int top_k) {
+  if (top_k < 1 || int(a.size()) < top_k || int(b.size()) < top_k) {
+    throw std::invalid_argument("preference similarity: two lists of at least top_k >= 1 expected");
+  }
   const std::vector<float> w = RankWeights(top_k);
   double dot = 0, norm2 = 0;
   for (int r = 0; r < top_k; ++r) {
@@ -256,6 +267,9 @@ double PreferenceSimilarity(std::span<const int> a, std::span<const int> b, int 
 std::vector<std::vector<int>> ClusterPreferences(const std::vector<std::vector<int>>& preferences,
                                                  int hypotheses,
                                                  const PreferenceClusteringOptions& options) {
+  if (std::string e = options.Check(); !e.empty()) {
+    throw std::invalid_argument("preference clustering options: " + e);
+  }
   const std::vector<Edge> edges = SimilarityGraph(preferences, hypotheses, options);
   const std::vector<int> core = Cores(int(preferences.size()), edges, options.core_similarity);
   return CentroidLinkage(preferences, hypotheses, core, edges).Run(options.link_similarity);

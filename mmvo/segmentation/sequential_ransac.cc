@@ -39,6 +39,7 @@ SequentialRansac::SequentialRansac(const SequentialRansacOptions& options) : opt
 }
 
 Segmentation SequentialRansac::Segment(std::span<const Correspondence> c) const {
+  CheckCorrespondences(c);
   Segmentation result;
   result.labels.assign(c.size(), Segmentation::kOutlier);
   std::vector<int> remaining(c.size());

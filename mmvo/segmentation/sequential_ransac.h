@@ -12,8 +12,8 @@ namespace mmvo {
 
 struct SequentialRansacOptions {
   int iterations = 300;        // minimal samples per motion
-  double chi2_inlier = 11.34;  // 99 % of chi-square with 3 DoF
-  int min_inliers = 8;         // a motion needs at least this many points
+  double chi2_inlier = 16.27;  // 99.9 % of chi-square with 3 DoF (the permutation method's)
+  int min_inliers = 6;         // a motion needs at least this many points
   int max_motions = 10;        // stop after this many
   uint32_t seed = 1;           // sampling
   std::string Check() const;   // empty when valid

@@ -18,9 +18,10 @@ CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& f) {
   CLI::App* cmd = app.add_subcommand(
       "segment",
       "Motion segmentation of 3D-3D correspondences: reads one per line, `x y z x' y' z'\n"
-      "[sigma]` (the same point in two frames [m], sigma its noise [m], default 0.01; `#`\n"
-      "comments allowed) and prints one label per line (-1 = outlier), then one line per\n"
-      "motion: `motion K: tx ty tz qx qy qz qw` (to = motion * from).");
+      "[sigma [sigma_ray]]` (the same point in two frames [m]; sigma the noise of the\n"
+      "difference across the viewing ray [m], default 0.01; sigma_ray along it, default\n"
+      "sigma; `#` comments allowed) and prints one label per line (-1 = outlier), then one\n"
+      "line per motion: `motion K: tx ty tz qx qy qz qw` (to = motion * from).");
   cmd->add_option("file", f.file, "correspondence file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--method", f.method,
                   "permutation (the paper's permutation-preference multi-model fitting),\n"
