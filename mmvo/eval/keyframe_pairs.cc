@@ -132,6 +132,7 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
   std::map<int, int> body_points;
   std::map<int, std::vector<double>> separation;  // per mover: ground's residual at its points
   const auto ground = MotionOf(truth, 0, a, b, o);
+  std::map<int, std::optional<BodyMotion>> motions{{0, ground}};
   for (const Match& m : MatchFeatures(fa, fb, o)) {
     const FrameFeature &p = fa.features[m.a], &q = fb.features[m.b];
     result.correspondences.push_back(StereoCorrespondence(p.point_cam, p.sigma_z_m, q.point_cam,
@@ -139,7 +140,14 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
     const Correspondence& c = result.correspondences.back();
     int label = InstanceAt(instance_a, p.pixel);
     if (label != InstanceAt(instance_b, q.pixel)) label = Segmentation::kOutlier;
-    const auto motion = label >= 0 ? MotionOf(truth, label, a, b, o) : std::nullopt;
+    std::optional<BodyMotion> motion;
+    if (label >= 0) {  // the trajectories are searched once per body and pair
+      auto known = motions.find(label);
+      if (known == motions.end()) {
+        known = motions.emplace(label, MotionOf(truth, label, a, b, o)).first;
+      }
+      motion = known->second;
+    }
     // The body's true motion must explain the correspondence within the stated noise: else
     // the match or a stereo depth is wrong, and the point is an outlier for any method.
     if (!motion || NormalisedResidual2(c, motion->cam_b_from_cam_a) > o.truth_chi2) {

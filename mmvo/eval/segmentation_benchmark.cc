@@ -157,28 +157,37 @@ double MisclassificationPercent(std::span<const int> truth, std::span<const int>
   return 100.0 * (1.0 - double(right) / double(truth.size()));
 }
 
+MethodScore Summarise(const std::string& method, std::vector<CaseScore> per_case) {
+  MethodScore score;
+  score.method = method;
+  int right_count = 0;
+  for (size_t k = 0; k < per_case.size(); ++k) {
+    const CaseScore& c = per_case[k];
+    score.mean_misclassification += c.misclassification / double(per_case.size());
+    if (k == 0 || c.misclassification > score.worst_misclassification) {
+      score.worst_misclassification = c.misclassification, score.worst_case = c.name;
+    }
+    if (c.found_motions == c.true_motions) ++right_count;
+  }
+  score.cases = int(per_case.size());
+  score.right_count_share = per_case.empty() ? 0 : double(right_count) / double(per_case.size());
+  score.per_case = std::move(per_case);
+  return score;
+}
+
 MethodScore ScoreMethod(const MotionSegmenter& method, const std::vector<SegmentationCase>& cases,
                         const std::function<void(int, int)>& progress) {
-  MethodScore score;
-  score.method = method.name();
-  int right_count = 0;
+  std::vector<CaseScore> per_case;
   for (size_t k = 0; k < cases.size(); ++k) {
     const SegmentationCase& c = cases[k];
     const auto start = std::chrono::steady_clock::now();
     const Segmentation s = method.Segment(c.correspondences);
     const double ms = MsSince(start);
-    const double wrong = MisclassificationPercent(c.labels, s.labels);
-    score.per_case.push_back({c.name, wrong, int(s.motions.size()), c.motions, ms});
-    score.mean_misclassification += wrong / double(cases.size());
-    if (k == 0 || wrong > score.worst_misclassification) {
-      score.worst_misclassification = wrong, score.worst_case = c.name;
-    }
-    if (int(s.motions.size()) == c.motions) ++right_count;
+    per_case.push_back({c.name, MisclassificationPercent(c.labels, s.labels), int(s.motions.size()),
+                        c.motions, ms});
     if (progress) progress(int(k + 1), int(cases.size()));
   }
-  score.cases = int(cases.size());
-  score.right_count_share = cases.empty() ? 0 : double(right_count) / double(cases.size());
-  return score;
+  return Summarise(method.name(), std::move(per_case));
 }
 
 double MillisecondsFor1000Points(const MotionSegmenter& method, int repeats,

@@ -53,6 +53,9 @@ struct MethodScore {
   std::vector<CaseScore> per_case;
 };
 
+// The figures of one method from its per-case scores (ms_1000_points left at 0).
+MethodScore Summarise(const std::string& method, std::vector<CaseScore> per_case);
+
 // Scores one method on the cases (progress(done, total) after each case, may be empty).
 MethodScore ScoreMethod(const MotionSegmenter& method, const std::vector<SegmentationCase>& cases,
                         const std::function<void(int, int)>& progress = {});

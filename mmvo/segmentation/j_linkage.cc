@@ -113,10 +113,11 @@ JLinkage::JLinkage(const JLinkageOptions& options) : options_(options) {
 }
 
 Segmentation JLinkage::Segment(std::span<const Correspondence> input) const {
-  CheckCorrespondences(input);
-  const std::vector<int> order = CanonicalOrder(input);
-  std::vector<Correspondence> c;
-  for (int i : order) c.push_back(input[i]);
+  return SegmentInCanonicalOrder(
+      input, [this](std::span<const Correspondence> c) { return SegmentCanonical(c); });
+}
+
+Segmentation JLinkage::SegmentCanonical(std::span<const Correspondence> c) const {
   std::vector<int> everyone(c.size());
   for (int i = 0; i < int(c.size()); ++i) everyone[i] = i;
   std::mt19937 generator(options_.seed);
@@ -141,7 +142,7 @@ Segmentation JLinkage::Segment(std::span<const Correspondence> input) const {
       s.motions.push_back(motion);
     }
   }
-  return InOriginalOrder(s, order);
+  return s;
 }
 
 }  // namespace mmvo

@@ -25,6 +25,8 @@ PermutationSegmenter::PermutationSegmenter(const PermutationSegmenterOptions& op
   }
 }
 
+namespace {
+
 std::vector<int> CanonicalOrder(std::span<const Correspondence> c) {
   std::vector<int> order(c.size());
   for (int i = 0; i < int(c.size()); ++i) order[i] = i;
@@ -52,6 +54,19 @@ Segmentation InOriginalOrder(const Segmentation& s, std::span<const int> order) 
     label = renamed[label];
   }
   return out;
+}
+
+}  // namespace
+
+Segmentation SegmentInCanonicalOrder(
+    std::span<const Correspondence> c,
+    const std::function<Segmentation(std::span<const Correspondence>)>& segment) {
+  CheckCorrespondences(c);
+  const std::vector<int> order = CanonicalOrder(c);
+  std::vector<Correspondence> canonical;
+  canonical.reserve(c.size());
+  for (int i : order) canonical.push_back(c[i]);
+  return InOriginalOrder(segment(canonical), order);
 }
 
 namespace {
@@ -135,12 +150,8 @@ Segmentation PermutationSegmenter::SegmentCanonical(std::span<const Corresponden
 }
 
 Segmentation PermutationSegmenter::Segment(std::span<const Correspondence> c) const {
-  CheckCorrespondences(c);
-  const std::vector<int> order = CanonicalOrder(c);
-  std::vector<Correspondence> canonical;
-  canonical.reserve(c.size());
-  for (int i : order) canonical.push_back(c[i]);
-  return InOriginalOrder(SegmentCanonical(canonical), order);
+  return SegmentInCanonicalOrder(
+      c, [this](std::span<const Correspondence> canonical) { return SegmentCanonical(canonical); });
 }
 
 }  // namespace mmvo

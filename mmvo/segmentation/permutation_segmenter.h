@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "mmvo/segmentation/hypotheses.h"
 #include "mmvo/segmentation/model_selection.h"
@@ -47,11 +48,12 @@ class PermutationSegmenter : public MotionSegmenter {
   PermutationSegmenterOptions options_;
 };
 
-// Indices of `c` in a canonical order (lexicographic on from, to, sigma, sigma_ray).
-std::vector<int> CanonicalOrder(std::span<const Correspondence> c);
-
-// `s` computed on the points in `order` (s.labels[k] belongs to c[order[k]]) mapped back to
-// the original order, motions renumbered by their first point in that order.
-Segmentation InOriginalOrder(const Segmentation& s, std::span<const int> order);
+// Runs `segment` on the points put in a canonical order (lexicographic on from, to, sigma,
+// sigma_ray) and maps its result back, motions renumbered by their first point in the input
+// order: the result then depends neither on the input order nor on its numbering. Checks the
+// input first (CheckCorrespondences).
+Segmentation SegmentInCanonicalOrder(
+    std::span<const Correspondence> c,
+    const std::function<Segmentation(std::span<const Correspondence>)>& segment);
 
 }  // namespace mmvo

@@ -134,8 +134,6 @@ int RunBenchSegmentation(const BenchSegmentationFlags& f) {
     progress.Finish();
     sets["rendered:" + fs::path(dataset).filename().string()] = std::move(pairs);
   }
-  std::vector<mmvo::SegmentationCase> all;
-  for (const auto& [set, cases] : sets) all.insert(all.end(), cases.begin(), cases.end());
   // Time is measured once per method, on the 1000-point case, and shown in every table.
   std::map<std::string, double> ms;
   for (const std::string& name : f.methods) {
@@ -146,21 +144,29 @@ int RunBenchSegmentation(const BenchSegmentationFlags& f) {
     return scores;
   };
   nlohmann::json json;
+  std::map<std::string, std::vector<mmvo::CaseScore>> every_case;  // per method, all sets
+  size_t cases_in_all = 0;
   for (const auto& [set, cases] : sets) {
     const std::vector<mmvo::MethodScore> scores = timed(ScoreSet(set, cases, f));
     std::printf("%s: %zu cases\n%s\n", set.c_str(), cases.size(),
                 mmvo::SegmentationBenchmarkTable(scores).c_str());
     json["sets"][set] = mmvo::SegmentationBenchmarkJson(scores);
+    for (const mmvo::MethodScore& score : scores) {
+      auto& list = every_case[score.method];
+      list.insert(list.end(), score.per_case.begin(), score.per_case.end());
+    }
+    cases_in_all += cases.size();
   }
+  // The overall figures come from the sets' per-case scores: nothing is segmented twice.
   std::vector<mmvo::MethodScore> overall;
   for (const std::string& name : f.methods) {
-    overall.push_back(mmvo::ScoreMethod(*mmvo::MakeSegmenter(name), all));
+    overall.push_back(mmvo::Summarise(name, every_case[name]));
   }
   overall = timed(overall);
   std::printf(
       "all %zu cases (synthetic noise at 1 m: %.4f m along the ray, %.4f m across; ms on\n"
       "1000 synthetic points, one thread)\n%s",
-      all.size(), f.depth_sigma_at_1m, f.lateral_sigma_at_1m,
+      cases_in_all, f.depth_sigma_at_1m, f.lateral_sigma_at_1m,
       mmvo::SegmentationBenchmarkTable(overall).c_str());
   if (!f.json.empty()) {
     const nlohmann::json figures = mmvo::SegmentationBenchmarkJson(overall);
