@@ -4,7 +4,7 @@
 //   misclassification at most 2 %, the right number of motions in at least 95 % of the cases,
 //   and no worse on average than either baseline.
 // - Rendered: key-frame pairs of the first 240 frames of paper sequence V (simulated here):
-//   no worse than either baseline, and a regression bound of 3.5 % (2.21 % when it was set).
+//   no worse than either baseline, and a regression bound of 3 % (1.99 % when it was set).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -64,8 +64,8 @@ TEST(SegmentationGate, PermutationOnRenderedKeyframePairsOfSequenceV) {
   const std::vector<SegmentationCase> cases = KeyframePairCases(dataset, pairs);
   std::map<std::string, MethodScore> score = ScoreAll(cases);
   const MethodScore& p = score["permutation"];
-  EXPECT_LE(p.mean_misclassification, 3.5)
-      << "mean misclassification exceeds 3.5 % by " << p.mean_misclassification - 3.5 << " points";
+  EXPECT_LE(p.mean_misclassification, 3.0)
+      << "mean misclassification exceeds 3 % by " << p.mean_misclassification - 3.0 << " points";
   ExpectNoWorseThanTheBaselines(score);
 }
 

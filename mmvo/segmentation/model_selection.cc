@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mmvo/segmentation/hypotheses.h"
+
 namespace mmvo {
 namespace {
 
@@ -156,8 +158,39 @@ void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
 
 }  // namespace
 
+Pose3 LeastMedianStart(std::span<const Correspondence> c, std::span<const int> members,
+                       const Pose3& fit, int triplets, double min_gain) {
+  auto median_r2 = [&](const Pose3& motion) {
+    std::vector<double> r2(members.size());
+    for (size_t k = 0; k < members.size(); ++k) r2[k] = NormalisedResidual2(c[members[k]], motion);
+    std::nth_element(r2.begin(), r2.begin() + r2.size() / 2, r2.end());
+    return r2[r2.size() / 2];
+  };
+  Pose3 best = fit;
+  const size_t n = members.size();
+  if (n < 4 || triplets < 1) return best;
+  const double fit_median = median_r2(fit);
+  double best_median = fit_median;
+  // Fixed triplets (thirds of the list, shifted): no random source, and each spans the
+  // cluster's list order, which comes from the canonical point order.
+  for (int t = 0; t < triplets; ++t) {
+    const size_t i = (size_t(t) * 7919) % n;
+    const size_t j = (i + n / 3 + size_t(t)) % n, k = (i + 2 * n / 3 + 2 * size_t(t)) % n;
+    if (i == j || j == k || i == k) continue;
+    const auto motion = TriadMotion(c[members[i]], c[members[j]], c[members[k]]);
+    if (!motion) continue;
+    const double median = median_r2(*motion);
+    if (median < best_median) best_median = median, best = *motion;
+  }
+  // A cluster that is one body keeps its least-squares fit: a triplet fit that is only a
+  // little better may fit a part of it, and trimming would then cut the rest.
+  return best_median * min_gain <= fit_median ? best : fit;
+}
+
 std::string ModelSelectionOptions::Check() const {
   if (min_points < 3) return "min_points must be >= 3";
+  if (start_triplets < 0) return "start_triplets must be >= 0";
+  if (!(start_min_gain >= 1)) return "start_min_gain must be >= 1";
   if (!(inlier_chi2 > 0)) return "inlier_chi2 must be > 0";
   if (reassign_rounds < 1) return "reassign_rounds must be >= 1";
   if (!(max_relative_scale >= 1)) return "max_relative_scale must be >= 1";
@@ -181,6 +214,7 @@ std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::
                                         const ModelSelectionOptions& o) {
   FittedMotion m;
   if (!FitRigidMotion(c, members, &m.to_from_from)) return std::nullopt;
+  m.to_from_from = LeastMedianStart(c, members, m.to_from_from, o.start_triplets, o.start_min_gain);
   for (int round = 0; round < 2; ++round) {
     // The median scale here: a cluster may still hold points of other bodies, which would
     // widen its tail.

@@ -26,6 +26,11 @@ struct ModelSelectionOptions {
   double max_relative_scale = 3;     // a motion whose noise scale exceeds the tightest motion's
                                      // by more than this factor is a fit to outliers
   double min_gate_scale = 1;         // inlier gates use at least this scale [sigma units]
+  int start_triplets = 16;           // exact fits of this many triplets of a cluster compete
+                                     // with its least-squares fit as the start of the robust
+                                     // fit (least median of squares) [count]
+  double start_min_gain = 2;         // ... and replace it only when they divide its median
+                                     // squared residual by at least this [ratio]
   double min_scale = 0.25;           // noise scales are at least this: the stated sigmas may be
                                      // too large (a real camera), but a handful of points can
                                      // fit too well by chance [sigma units]
@@ -45,6 +50,14 @@ struct FittedMotion {
 // `min_scale`.
 double NoiseScale(std::span<const Correspondence> c, std::span<const int> members,
                   const Pose3& motion, double min_scale);
+
+// The start of a robust fit: `fit` (least squares over all members), or the one of
+// `triplets` exact triplet fits with the least median squared residual over the members when
+// that median is at least `min_gain` times smaller than the fit's. A few outliers in a small
+// cluster can pull a least-squares fit so far that trimming at its own (inflated) scale keeps
+// them. The triplets are fixed strides through `members`: no random source.
+Pose3 LeastMedianStart(std::span<const Correspondence> c, std::span<const int> members,
+                       const Pose3& fit, int triplets, double min_gain);
 
 // Fits `members` with a robust refit (trimmed at the gate of its own scale). Empty when the
 // points are degenerate or fewer than 3 survive.

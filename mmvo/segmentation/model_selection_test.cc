@@ -26,6 +26,69 @@ TEST(NoiseScale, IsTheMedianResidualOverTheChi3MedianAtLeastTheFloor) {
       << "a median residual of 0 is floored";
 }
 
+// 15 points of one body moved exactly by `motion`, then 3 points that moved 0.2 m otherwise.
+std::vector<Correspondence> BodyWithThreeOutliers(const Pose3& motion) {
+  std::vector<Correspondence> c;
+  for (int i = 0; i < 18; ++i) {
+    const Vec3 p(0.1 * (i % 4), 0.13 * (i % 3), 4 + 0.07 * (i % 5));
+    c.push_back({p, motion * p, 0.005});
+    if (i >= 15) c.back().to += Vec3(0.2, -0.1, 0.1);
+  }
+  return c;
+}
+
+Pose3 SmallMotion() {
+  return Pose3(Eigen::Translation3d(0.05, 0, -0.1) *
+               Eigen::AngleAxisd(0.05, Vec3(0, 1, 0).normalized()));
+}
+
+TEST(LeastMedianStart, AnExactTripletBeatsALeastSquaresFitPulledByOutliers) {
+  const Pose3 truth = SmallMotion();
+  const auto c = BodyWithThreeOutliers(truth);
+  Pose3 pulled;
+  ASSERT_TRUE(FitRigidMotion(c, Range(0, 18), &pulled));
+  ASSERT_GT((pulled.translation() - truth.translation()).norm(), 0.01) << "the outliers pull it";
+  const Pose3 start = LeastMedianStart(c, Range(0, 18), pulled, 16, 2);
+  EXPECT_LT((start.translation() - truth.translation()).norm(), 1e-9);
+  EXPECT_LT((start.linear() - truth.linear()).norm(), 1e-9);
+  const Pose3 kept = LeastMedianStart(c, Range(0, 18), pulled, 0, 2);
+  EXPECT_TRUE(kept.isApprox(pulled)) << "no triplets: the fit is kept";
+}
+
+TEST(LeastMedianStart, ACleanClusterKeepsItsLeastSquaresFit) {
+  auto c = BodyWithThreeOutliers(SmallMotion());
+  c.resize(15);
+  // Noise of +-1 sigma: every triplet fit is worse than the fit to all 15.
+  for (size_t i = 0; i < c.size(); ++i) c[i].to.x() += (i % 2 ? 0.005 : -0.005);
+  Pose3 fit;
+  ASSERT_TRUE(FitRigidMotion(c, Range(0, 15), &fit));
+  EXPECT_TRUE(LeastMedianStart(c, Range(0, 15), fit, 16, 2).isApprox(fit));
+}
+
+TEST(FitRobustly, TrimsAnOutlierWithALongLeverFromASmallCluster) {
+  // A box side seen obliquely (15 points on the plane x = -1.7 m, depth noise of half a
+  // sigma) and one point of another body 2 m away: a least-squares start tilts to reach it,
+  // its median scale grows past 2 and its gate keeps everything.
+  const Pose3 truth(Eigen::Translation3d(0, 0, -0.16) * Eigen::AngleAxisd(0.01, Vec3(0, 1, 0)));
+  std::vector<Correspondence> c;
+  for (int i = 0; i < 15; ++i) {
+    const Vec3 p(-1.7, -0.5 + 0.07 * i, 2.1 + 0.1 * (i % 5));
+    c.push_back({p, truth * p, 0.0045, 0.045});
+    c.back().to += (i % 2 ? 0.0225 : -0.0225) * c.back().to.normalized();
+  }
+  const Vec3 far_point(0.18, 0.45, 1.12);
+  c.push_back({far_point, truth * far_point + Vec3(0.2, 0, 0.2), 0.0025, 0.013});
+  ModelSelectionOptions least_squares_start;
+  least_squares_start.start_triplets = 0;
+  const auto pulled = FitRobustly(c, Range(0, 16), least_squares_start);
+  ASSERT_TRUE(pulled);
+  ASSERT_EQ(pulled->members.size(), 16u) << "the case must defeat a least-squares start";
+  const auto fitted = FitRobustly(c, Range(0, 16), {});
+  ASSERT_TRUE(fitted);
+  EXPECT_EQ(fitted->members, Range(0, 15));
+  EXPECT_LT(fitted->scale, 0.5);
+}
+
 SyntheticSegmentationCase TwoBodies() {
   SyntheticSegmentationOptions o;
   o.motions = {{150, Vec3(0, 0, 5), 1.5, Vec3(0.02, 0, -0.2), Vec3(0, 0.05, 0)},
