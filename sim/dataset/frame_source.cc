@@ -1,5 +1,7 @@
 #include "sim/dataset/frame_source.h"
 
+#include <stdexcept>
+
 #include "sim/world/validate.h"
 
 namespace sim {
@@ -13,7 +15,8 @@ FrameSource::FrameSource(const Scenario& scenario, bool render)
     : scenario_(scenario),
       world_(std::make_unique<World>(BuildWorld(scenario))),
       robot_(std::make_unique<RobotMotion>(scenario.robot, scenario.duration_s)),
-      base_from_cam0_(BaseFromCam0(scenario.camera)) {
+      base_from_cam0_(BaseFromCam0(scenario.camera)),
+      base_from_lidar_(BaseFromLidar(scenario.lidar)) {
   CheckScenarioGeometry(scenario_, world_->outline, *robot_);
   std::vector<int> ids;
   for (const Mover& mover : scenario_.movers) {
@@ -22,6 +25,7 @@ FrameSource::FrameSource(const Scenario& scenario, bool render)
   }
   if (render) {
     renderer_ = std::make_unique<StereoRenderer>(*world_, scenario_.camera, ids, scenario_.seed);
+    lidar_ = std::make_unique<LidarRenderer>(*world_, scenario_.lidar, ids, scenario_.seed);
   }
 }
 
@@ -54,6 +58,31 @@ FrameState FrameSource::State(int index) const {
 }
 
 StereoFrame FrameSource::Render(int index) { return renderer_->Render(State(index)); }
+
+double FrameSource::ScanTime(int scan) const { return scan / scenario_.lidar.rate_hz; }
+
+ScanState FrameSource::LidarState(int scan) const {
+  const LidarModel& lidar = scenario_.lidar;
+  ScanState state;
+  state.index = scan;
+  state.time_s = ScanTime(scan);
+  const double dt = lidar.TimeIncrement();
+  for (int i = 0; i < lidar.beams; ++i) {
+    state.world_from_lidar.push_back(robot_->PoseAt(state.time_s + i * dt) * base_from_lidar_);
+  }
+  const double times[3] = {state.time_s, state.time_s + (lidar.beams - 1) * dt / 2,
+                           state.time_s + (lidar.beams - 1) * dt};
+  for (int s = 0; s < 3; ++s) {
+    for (const auto& motion : movers_)
+      state.world_from_objects[s].push_back(motion->PoseAt(times[s]));
+  }
+  return state;
+}
+
+LidarScan FrameSource::Scan(int scan) {
+  if (!lidar_) throw std::logic_error("FrameSource::Scan needs a source built with render = true");
+  return lidar_->Scan(LidarState(scan));
+}
 
 mmvo::StereoRig FrameSource::rig() const {
   mmvo::StereoRig rig;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "sim/motion/motion.h"
+#include "sim/render/lidar.h"
 #include "sim/render/stereo_renderer.h"
 #include "sim/world/world.h"
 
@@ -31,12 +32,19 @@ class FrameSource {
   FrameState State(int index) const;
   StereoFrame Render(int index);
 
+  // Lidar scans: one every 1 / rate_hz from t = 0. Scan needs render = true.
+  double ScanTime(int scan) const;
+  ScanState LidarState(int scan) const;
+  LidarScan Scan(int scan);
+  const Pose3& base_from_lidar() const { return base_from_lidar_; }
+
   const World& world() const { return *world_; }
   const RobotMotion& robot() const { return *robot_; }
   const Pose3& base_from_cam0() const { return base_from_cam0_; }
   mmvo::StereoRig rig() const;
   StereoRenderer* renderer() { return renderer_.get(); }
   uint64_t rays_cast() const { return renderer_ ? renderer_->rays_cast() : 0; }
+  uint64_t lidar_rays_cast() const { return lidar_ ? lidar_->rays_cast() : 0; }
 
  private:
   Scenario scenario_;
@@ -44,7 +52,9 @@ class FrameSource {
   std::unique_ptr<RobotMotion> robot_;
   std::vector<std::unique_ptr<Motion>> movers_;
   Pose3 base_from_cam0_;
+  Pose3 base_from_lidar_;
   std::unique_ptr<StereoRenderer> renderer_;
+  std::unique_ptr<LidarRenderer> lidar_;
 };
 
 // base_from_cam0 of the scenario's camera mounting.

@@ -46,6 +46,17 @@ double TimeRaw(const Scenario& scenario, const RenderBenchOptions& o) {
   return rays / Seconds(start, Clock::now()) * 1e-6;
 }
 
+// Lidar scans/s, one thread (a scan is 1081 single rays, cast in order): the poses of every
+// beam, the mover update and the casts.
+double TimeLidar(const Scenario& scenario, const RenderBenchOptions& o, int scans) {
+  FrameSource source(scenario, true);
+  const int first = int(o.first_frame / scenario.camera.fps * scenario.lidar.rate_hz);
+  source.Scan(first);  // warm-up
+  const auto start = Clock::now();
+  for (int k = 0; k < scans; ++k) source.Scan(first + k);
+  return scans / Seconds(start, Clock::now());
+}
+
 }  // namespace
 
 std::string RenderBenchOptions::Check() const {
@@ -64,6 +75,7 @@ RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions
   r.height = scenario.camera.height;
   r.threads = options.threads;
   r.frames = options.frames;
+  r.lidar_beams = scenario.lidar.beams;
   tbb::task_arena arena(options.threads);
   arena.execute([&] {
     r.raw_embree_mrays_per_s = TimeRaw(scenario, options);
@@ -74,6 +86,8 @@ RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions
     r.stereo_fps_4spp = four.fps;
     r.mrays_per_s_4spp = four.mrays;
   });
+  r.lidar_scans = 4 * options.frames;
+  r.lidar_scans_per_s = TimeLidar(scenario, options, r.lidar_scans);
   r.ratio = r.mrays_per_s_1spp / r.raw_embree_mrays_per_s;
   r.ratio_4spp = r.mrays_per_s_4spp / r.raw_embree_mrays_per_s;
   return r;
@@ -87,11 +101,13 @@ std::string RenderBenchResult::Table() const {
                 "  %-28s %10.1f %12.2f\n"
                 "  %-28s %10.1f %12.2f\n"
                 "  %-28s %10s %12.2f\n"
-                "  ratio to raw Embree: %.3f at 1 spp, %.3f at 4 spp (target >= 0.5)\n",
+                "  ratio to raw Embree: %.3f at 1 spp, %.3f at 4 spp (target >= 0.5)\n"
+                "  lidar: %.0f scans/s on one thread (%d beams, %d scans; the sensor makes 40)\n",
                 width, height, threads, frames, "configuration", "stereo fps", "Mrays/s",
                 "renderer, 1 spp", stereo_fps_1spp, mrays_per_s_1spp, "renderer, 4 spp (2x2)",
                 stereo_fps_4spp, mrays_per_s_4spp, "raw Embree coherent cast", "-",
-                raw_embree_mrays_per_s, ratio, ratio_4spp);
+                raw_embree_mrays_per_s, ratio, ratio_4spp, lidar_scans_per_s, lidar_beams,
+                lidar_scans);
   return buffer;
 }
 
@@ -108,6 +124,7 @@ std::string RenderBenchResult::Json() const {
   j["raw_embree_mrays_per_s"] = raw_embree_mrays_per_s;
   j["ratio"] = ratio;
   j["ratio_4spp"] = ratio_4spp;
+  j["lidar_scans_per_s"] = lidar_scans_per_s;
   return j.dump(2) + "\n";
 }
 

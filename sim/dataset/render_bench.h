@@ -1,7 +1,8 @@
 // `mmvo bench render`: stereo frames/s and primary Mrays/s of the full renderer at 1 and 4
 // samples per pixel, beside a raw Embree coherent-ray cast of the same scene and view, all in
 // one run. The ratio (renderer Mrays/s over raw Embree Mrays/s) is the figure, at 1 spp and at
-// the default 2x2 supersampling (where per-pixel shading amortises over the samples).
+// the default 2x2 supersampling (where per-pixel shading amortises over the samples). Also
+// the lidar's scans/s on one thread.
 #pragma once
 
 #include <string>
@@ -28,6 +29,8 @@ struct RenderBenchResult {
   double raw_embree_mrays_per_s = 0;
   double ratio = 0;       // mrays_per_s_1spp / raw_embree_mrays_per_s
   double ratio_4spp = 0;  // mrays_per_s_4spp / raw_embree_mrays_per_s (the default camera)
+  int lidar_beams = 0, lidar_scans = 0;  // per scan; scans timed (4 per frame)
+  double lidar_scans_per_s = 0;          // one thread [1/s]
 
   std::string Table() const;
   std::string Json() const;

@@ -12,6 +12,7 @@
 #include "mmvo/io/frame_files.h"
 #include "sim/dataset/dataset_writer.h"
 #include "sim/dataset/frame_source.h"
+#include "sim/dataset/lidar_writer.h"
 #include "sim/dataset/occupancy_map.h"
 
 namespace sim {
@@ -82,6 +83,17 @@ SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
       }
       if (!options.gt_only) WriteFrameImages(dir.staging(), i, source.Render(i));
       if (options.progress) options.progress(i + 1, total);
+    }
+    if (!options.gt_only && scenario.lidar.enabled) {
+      // Scans over the frames' time span: those starting before the last frame's period ends.
+      LidarWriter lidar(dir.staging(), scenario.lidar, source.base_from_lidar());
+      const double end_s = total / scenario.camera.fps;
+      for (int k = 0; source.ScanTime(k) < end_s - 1e-9; ++k) {
+        const LidarScan scan = source.Scan(k);
+        lidar.Add(scan, source.robot().PoseAt(scan.time_s) * source.base_from_lidar());
+      }
+      lidar.Finish();
+      summary.lidar_scans = lidar.scans();
     }
     trajectories.path_length_m = source.robot().DistanceAt(trajectories.times_s.back());
     WriteOccupancyMap(dir.staging() / "map", RasteriseFloor(source.world().outline));

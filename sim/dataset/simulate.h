@@ -28,6 +28,7 @@ struct SimulateSummary {
   double duration_s = 0;     // time span of the frames written [s]
   double path_length_m = 0;  // distance the robot base travelled over them [m]
   uint64_t rays_cast = 0;
+  int lidar_scans = 0;  // scans written under lidar/ (0 without the lidar or with gt_only)
 };
 
 // Number of frames of a scenario: one every 1/fps from t = 0 while t < duration_s.

@@ -3,8 +3,11 @@
 #include "sim/dataset/simulate.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "mmvo/io/trajectory.h"
@@ -80,6 +83,40 @@ TEST(Simulate, WritesTheDatasetLayout) {
   EXPECT_NEAR(cam[1].time_s, 1.0 / 30, 1e-6);
   // The resolved scenario reads back.
   EXPECT_NO_THROW(LoadScenario(out / "scenario.yaml"));
+}
+
+TEST(Simulate, WritesLidarScansOverTheFramesTimeSpan) {
+  const fs::path out = fs::temp_directory_path() / "mmvo_lidar_layout";
+  SimulateOptions options;
+  options.max_frames = 3;  // 0.1 s at 30 frames/s: scans at 0, 25, 50 and 75 ms
+  const SimulateSummary summary = Simulate(MovingScene(), out, options);
+  EXPECT_EQ(summary.lidar_scans, 4);
+  const YAML::Node header = YAML::LoadFile((out / "lidar" / "scan.yaml").string());
+  EXPECT_NEAR(header["angle_min"].as<double>(), -135 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(header["angle_increment"].as<double>(), 0.25 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(header["time_increment"].as<double>(), 0.025 / 1440, 1e-15);
+  EXPECT_EQ(header["beams"].as<int>(), 1081);
+  auto lines = [](const fs::path& path) {
+    std::ifstream in(path);
+    std::vector<std::vector<std::string>> rows;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream fields(line);
+      rows.emplace_back(std::istream_iterator<std::string>(fields),
+                        std::istream_iterator<std::string>());
+    }
+    return rows;
+  };
+  const auto ranges = lines(out / "lidar" / "ranges.txt");
+  const auto ids = lines(out / "gt" / "lidar" / "instance.txt");
+  ASSERT_EQ(ranges.size(), 4u);
+  ASSERT_EQ(ids.size(), 4u);
+  ASSERT_EQ(lines(out / "lidar" / "times.txt").size(), 4u);
+  for (size_t k = 0; k < 4; ++k) {
+    ASSERT_EQ(ranges[k].size(), 1081u);
+    ASSERT_EQ(ids[k].size(), 1081u);
+    for (const std::string& r : ranges[k]) EXPECT_NO_THROW((void)std::stod(r)) << r;
+  }
+  EXPECT_EQ(mmvo::ReadTum(out / "gt" / "lidar" / "world_from_lidar.tum").size(), 4u);
 }
 
 TEST(Simulate, FailureLeavesNothingUnderTheOutputName) {

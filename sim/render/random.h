@@ -18,6 +18,6 @@ inline uint64_t HashKey(uint64_t a, uint64_t b, uint64_t c = 0, uint64_t d = 0) 
 }
 
 // kPixelJitter: sample positions in the pixel and sample times (one hash per sample).
-enum class RandomPurpose : uint64_t { kPixelJitter = 1, kSensorNoise = 3 };
+enum class RandomPurpose : uint64_t { kPixelJitter = 1, kSensorNoise = 3, kLidarNoise = 4 };
 
 }  // namespace sim

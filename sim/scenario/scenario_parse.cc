@@ -56,6 +56,39 @@ CameraModel ReadCamera(const Value& value) {
   return camera;
 }
 
+LidarModel ReadLidar(const Value& value) {
+  MapReader map(value, keys::kLidar);
+  LidarModel lidar;
+  map.Bool("enabled", &lidar.enabled);
+  map.Integer("beams", &lidar.beams, 2, 100000);
+  map.Degrees("fov_deg", &lidar.fov_rad, {0, 360, true, false});
+  map.Number("range_min_m", &lidar.range_min_m, Range::NonNegative());
+  map.Number("range_max_m", &lidar.range_max_m, Range::Positive());
+  map.Number("rate_hz", &lidar.rate_hz, Range::Positive());
+  map.Number("sweep_s", &lidar.sweep_s, Range::Positive());
+  map.Number("sigma_near_m", &lidar.sigma_near_m, Range::NonNegative());
+  map.Number("sigma_far_m", &lidar.sigma_far_m, Range::NonNegative());
+  map.Number("split_m", &lidar.split_m, Range::Positive());
+  map.Number("mount_height_m", &lidar.mount_height_m, Range::Positive());
+  map.Number("mount_forward_m", &lidar.mount_forward_m);
+  map.Bool("noise", &lidar.noise);
+  if (lidar.range_max_m <= lidar.range_min_m) {
+    map.At("range_max_m")
+        .Fail("expected range_max_m > range_min_m = " + FormatNumber(lidar.range_min_m) + ", got " +
+              FormatNumber(lidar.range_max_m));
+  }
+  if (lidar.sweep_s > 1.0 / lidar.rate_hz) {
+    map.At("sweep_s").Fail(
+        "expected sweep_s <= 1 / rate_hz = " + FormatNumber(1.0 / lidar.rate_hz) + " s, got " +
+        FormatNumber(lidar.sweep_s));
+  }
+  if ((lidar.beams - 1) * lidar.TimeIncrement() > lidar.sweep_s) {
+    map.At("beams").Fail("expected at most 1441 beams per sweep (1440 steps per turn), got " +
+                         std::to_string(lidar.beams));
+  }
+  return lidar;
+}
+
 Robot ReadRobot(const Value& value) {
   MapReader map(value, keys::kRobot);
   Robot robot;
@@ -166,6 +199,7 @@ Scenario ReadScenario(const Value& root) {
   if (const std::optional<Value> camera = map.Find("camera")) {
     scenario.camera = ReadCamera(*camera);
   }
+  if (const std::optional<Value> lidar = map.Find("lidar")) scenario.lidar = ReadLidar(*lidar);
   scenario.robot = ReadRobot(map.Get("robot"));
   if (const std::optional<Value> movers = map.Find("movers")) {
     for (const Value& item : movers->Items()) {

@@ -30,8 +30,13 @@ const NameTable<MoverScript::Type>& ScriptTypeNames() {
 }
 
 namespace keys {
-const std::vector<std::string> kScenario = {"name",       "description", "duration_s", "seed",
-                                            "floor_plan", "camera",      "robot",      "movers"};
+const std::vector<std::string> kScenario = {"name",  "description", "duration_s",
+                                            "seed",  "floor_plan",  "camera",
+                                            "lidar", "robot",       "movers"};
+const std::vector<std::string> kLidar = {
+    "enabled",        "beams",           "fov_deg",      "range_min_m", "range_max_m",
+    "rate_hz",        "sweep_s",         "sigma_near_m", "sigma_far_m", "split_m",
+    "mount_height_m", "mount_forward_m", "noise"};
 const std::vector<std::string> kFloorPlan = {"corridors", "open_areas", "props", "skirting",
                                              "lighting"};
 const std::vector<std::string> kCorridor = {"name", "centre_line", "width_m", "height_m",

@@ -38,6 +38,7 @@ extern const std::vector<std::string> kSkirting;
 extern const std::vector<std::string> kLighting;
 extern const std::vector<std::string> kTexture;
 extern const std::vector<std::string> kCamera;
+extern const std::vector<std::string> kLidar;
 extern const std::vector<std::string> kRobot;
 extern const std::vector<std::string> kMover;
 extern const std::vector<std::string> kScript;  // every script key of every type

@@ -65,12 +65,14 @@ TEST(ScenarioYaml, FullExampleHasTheValuesOfTheFile) {
   EXPECT_EQ(s.camera.supersampling, 3);
   EXPECT_TRUE(s.camera.motion_blur);
   EXPECT_EQ(s.camera.mount_height_m, 0.5);
-  EXPECT_EQ(s.robot.where, std::string(kFullExample) + ":46:3");
+  EXPECT_EQ(s.lidar.mount_height_m, 0.3);
+  EXPECT_EQ(s.lidar.beams, 1081);
+  EXPECT_EQ(s.robot.where, std::string(kFullExample) + ":49:3");
   EXPECT_EQ(s.robot.path.size(), 3u);
   EXPECT_FALSE(s.robot.start_yaw_given);
   EXPECT_EQ(s.robot.start_delay_s, 0.5);
   ASSERT_EQ(s.movers.size(), 6u);
-  EXPECT_EQ(s.movers[0].where, std::string(kFullExample) + ":53:5");
+  EXPECT_EQ(s.movers[0].where, std::string(kFullExample) + ":56:5");
   EXPECT_EQ(s.movers[0].size, Vec3(0.5, 0.4, 1.7));
   EXPECT_EQ(s.movers[0].script.type, MoverScript::Type::kLead);
   EXPECT_EQ(s.movers[0].script.gap_max_m, 3.5);
@@ -184,6 +186,9 @@ TEST(ScenarioYaml, ForwardBackRobotAndOddValuesRoundTrip) {
   s.robot.forward_back_legs = 4;
   s.robot.start_yaw_given = true;
   s.robot.start_yaw_rad = 0.1234567890123;
+  s.lidar.enabled = false;
+  s.lidar.fov_rad = 3.0;  // not a round number of degrees
+  s.lidar.mount_forward_m = -0.05;
   s.camera.mount_pitch_rad = 0.3;
   s.camera.fx = 1.0 / 3.0;
   Mover mover;

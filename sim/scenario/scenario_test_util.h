@@ -100,6 +100,22 @@ inline void ExpectSameCamera(const CameraModel& a, const CameraModel& b) {
   EXPECT_EQ(a.mount_pitch_rad, b.mount_pitch_rad);
 }
 
+inline void ExpectSameLidar(const LidarModel& a, const LidarModel& b) {
+  EXPECT_EQ(a.enabled, b.enabled);
+  EXPECT_EQ(a.beams, b.beams);
+  EXPECT_EQ(a.fov_rad, b.fov_rad);
+  EXPECT_EQ(a.range_min_m, b.range_min_m);
+  EXPECT_EQ(a.range_max_m, b.range_max_m);
+  EXPECT_EQ(a.rate_hz, b.rate_hz);
+  EXPECT_EQ(a.sweep_s, b.sweep_s);
+  EXPECT_EQ(a.sigma_near_m, b.sigma_near_m);
+  EXPECT_EQ(a.sigma_far_m, b.sigma_far_m);
+  EXPECT_EQ(a.split_m, b.split_m);
+  EXPECT_EQ(a.mount_height_m, b.mount_height_m);
+  EXPECT_EQ(a.mount_forward_m, b.mount_forward_m);
+  EXPECT_EQ(a.noise, b.noise);
+}
+
 inline void ExpectSameRobot(const Robot& a, const Robot& b) {
   EXPECT_EQ(a.mode, b.mode);
   EXPECT_EQ(a.path, b.path);
@@ -141,6 +157,10 @@ inline void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   {
     SCOPED_TRACE("camera");
     ExpectSameCamera(a.camera, b.camera);
+  }
+  {
+    SCOPED_TRACE("lidar");
+    ExpectSameLidar(a.lidar, b.lidar);
   }
   {
     SCOPED_TRACE("robot");

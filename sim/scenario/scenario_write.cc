@@ -175,6 +175,24 @@ void WriteCamera(Writer& w, const CameraModel& c) {
   w.EndMap();
 }
 
+void WriteLidar(Writer& w, const LidarModel& l) {
+  w.BeginMap("lidar");
+  w.Bool("enabled", l.enabled);
+  w.Integer("beams", l.beams);
+  w.Degrees("fov_deg", l.fov_rad);
+  w.Number("range_min_m", l.range_min_m);
+  w.Number("range_max_m", l.range_max_m);
+  w.Number("rate_hz", l.rate_hz);
+  w.Number("sweep_s", l.sweep_s);
+  w.Number("sigma_near_m", l.sigma_near_m);
+  w.Number("sigma_far_m", l.sigma_far_m);
+  w.Number("split_m", l.split_m);
+  w.Number("mount_height_m", l.mount_height_m);
+  w.Number("mount_forward_m", l.mount_forward_m);
+  w.Bool("noise", l.noise);
+  w.EndMap();
+}
+
 void WriteRobot(Writer& w, const Robot& r) {
   w.BeginMap("robot");
   w.String("mode", NameOf(RobotModeNames(), r.mode));
@@ -235,6 +253,7 @@ std::string ScenarioToYaml(const Scenario& scenario) {
   w.Unsigned("seed", scenario.seed);
   WriteFloorPlan(w, scenario.floor_plan);
   WriteCamera(w, scenario.camera);
+  WriteLidar(w, scenario.lidar);
   WriteRobot(w, scenario.robot);
   w.BeginList("movers");
   for (const Mover& mover : scenario.movers) WriteMover(w, mover);

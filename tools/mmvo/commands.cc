@@ -168,7 +168,8 @@ void CommandTable::AddBench(CLI::App& app) {
   CLI::App* render = bench->add_subcommand(
       "render",
       "Stereo frames/s and Mrays/s of the renderer at 1 and 4 samples per pixel, beside a raw\n"
-      "Embree coherent-ray cast of the same scene and view in the same run.");
+      "Embree coherent-ray cast of the same scene and view in the same run; then the lidar's\n"
+      "scans/s on one thread (4 scans per frame of --frames).");
   BenchRenderFlags& f = flags_->bench_render;
   render->add_option("scenario", f.scenario, "scenario YAML file")
       ->capture_default_str()
@@ -185,7 +186,7 @@ void CommandTable::AddBench(CLI::App& app) {
   render->add_option("--json", f.json,
                      "also write the figures to this JSON file: stereo_fps_1spp, stereo_fps_4spp,\n"
                      "mrays_per_s_1spp, mrays_per_s_4spp, raw_embree_mrays_per_s, ratio (1 spp),\n"
-                     "ratio_4spp, and width, height, threads, frames");
+                     "ratio_4spp, lidar_scans_per_s, and width, height, threads, frames");
   runners_.emplace_back(render, [&f] { return RunBenchRender(f); });
   CLI::App* run = AddBenchRunCommand(*bench, flags_->bench_run);
   runners_.emplace_back(run, [this] { return RunBenchRun(flags_->bench_run); });

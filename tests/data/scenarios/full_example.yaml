@@ -42,6 +42,9 @@ camera:
   noise: true
   mount_height_m: 0.5
   mount_pitch_deg: 5
+lidar:
+  mount_height_m: 0.3
+  sigma_near_m: 0.01
 robot:
   mode: follow_path
   path: [[1, 0], [20, 0], [20, 14]]
