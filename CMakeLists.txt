@@ -26,6 +26,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d calib3d)
 find_package(Ceres 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 include(cmake/mmvo_helpers.cmake)
 enable_testing()

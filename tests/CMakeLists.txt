@@ -50,3 +50,5 @@ mmvo_test(segmentation_gate_test SOURCES segmentation_gate_test.cc
   DEPS mmvo_eval sim_dataset sim_scenario LABELS gate TIMEOUT 900)
 target_compile_definitions(segmentation_gate_test PRIVATE
   MMVO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/segmentation_gate")
+# Embree against OSMesa on views of every paper scenario (issue 6's cross-check).
+mmvo_test(embree_osmesa_test SOURCES embree_osmesa_test.cc DEPS sim_dataset sim_scenario)

@@ -33,8 +33,9 @@ void PngError(png_structp png, png_const_charp message) {
 void PngWarning(png_structp, png_const_charp) {}
 
 template <typename T>
-void WriteGreyPng(const std::filesystem::path& path, const Image<T>& image) {
-  constexpr int kBits = sizeof(T) * 8;
+void WritePngRows(const std::filesystem::path& path, const Image<T>& image) {
+  constexpr bool kRgb = sizeof(T) == 3;  // Rgb8: three 8-bit channels
+  constexpr int kBits = kRgb ? 8 : sizeof(T) * 8;
   File file(std::fopen(path.c_str(), "wb"));
   if (!file) Fail(path, "cannot open for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, PngError, PngWarning);
@@ -45,8 +46,9 @@ void WriteGreyPng(const std::filesystem::path& path, const Image<T>& image) {
     // fraction of the default cost, and fixed settings keep the bytes reproducible.
     png_set_compression_level(png, 3);
     png_set_filter(png, 0, PNG_FILTER_SUB | PNG_FILTER_UP);
-    png_set_IHDR(png, info, image.width, image.height, kBits, PNG_COLOR_TYPE_GRAY,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, image.width, image.height, kBits,
+                 kRgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     if (kBits == 16) png_set_swap(png);  // PNG is big-endian, memory is little-endian
     for (int y = 0; y < image.height; ++y) {
@@ -95,9 +97,12 @@ Image<T> ReadGreyPng(const std::filesystem::path& path) {
 
 }  // namespace
 
-void WritePng(const std::filesystem::path& path, const Image8& image) { WriteGreyPng(path, image); }
+void WritePng(const std::filesystem::path& path, const Image8& image) { WritePngRows(path, image); }
 void WritePng(const std::filesystem::path& path, const Image16& image) {
-  WriteGreyPng(path, image);
+  WritePngRows(path, image);
+}
+void WritePng(const std::filesystem::path& path, const ImageRgb& image) {
+  WritePngRows(path, image);
 }
 Image8 ReadPng8(const std::filesystem::path& path) { return ReadGreyPng<uint8_t>(path); }
 Image16 ReadPng16(const std::filesystem::path& path) { return ReadGreyPng<uint16_t>(path); }

@@ -1,6 +1,7 @@
-// Plain row-major images and lossless PNG input/output (8-bit grey, 16-bit grey).
+// Plain row-major images and lossless PNG input/output (8-bit grey, 16-bit grey; 8-bit RGB out).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -22,11 +23,15 @@ struct Image {
 using Image8 = Image<uint8_t>;
 using Image16 = Image<uint16_t>;
 using ImageF = Image<float>;
+using Rgb8 = std::array<uint8_t, 3>;
+using ImageRgb = Image<Rgb8>;
 
-// Writes a grey PNG. The bytes depend only on the pixels (fixed zlib level and filter), so the
-// same image always gives the same file. Throws std::runtime_error naming the path on failure.
+// Writes a PNG (grey, or RGB for ImageRgb). The bytes depend only on the pixels (fixed zlib level
+// and filter), so the same image always gives the same file. Throws std::runtime_error naming the
+// path on failure.
 void WritePng(const std::filesystem::path& path, const Image8& image);
 void WritePng(const std::filesystem::path& path, const Image16& image);
+void WritePng(const std::filesystem::path& path, const ImageRgb& image);  // 8-bit RGB
 
 // Reads a grey PNG of the given bit depth; throws naming the path when the file is missing,
 // malformed or of another kind.

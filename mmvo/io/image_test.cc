@@ -1,6 +1,7 @@
 #include "mmvo/io/image.h"
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <fstream>
 
@@ -22,6 +23,23 @@ TEST(Png, RoundTrip8And16Bit) {
   WritePng(TempPath("mmvo_wide.png"), wide);
   EXPECT_EQ(ReadPng8(TempPath("mmvo_grey.png")).pixels, grey.pixels);
   EXPECT_EQ(ReadPng16(TempPath("mmvo_wide.png")).pixels, wide.pixels);
+}
+
+TEST(Png, RgbDecodesToItsPixels) {
+  ImageRgb colour(4, 3);
+  for (int i = 0; i < 12; ++i) colour.pixels[i] = {uint8_t(i * 20), uint8_t(255 - i), uint8_t(i)};
+  WritePng(TempPath("mmvo_rgb.png"), colour);
+  png_image decoded{};
+  decoded.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_file(&decoded, TempPath("mmvo_rgb.png").c_str()));
+  EXPECT_EQ(decoded.format & PNG_FORMAT_FLAG_COLOR, PNG_FORMAT_FLAG_COLOR);
+  decoded.format = PNG_FORMAT_RGB;
+  std::vector<uint8_t> rgb(PNG_IMAGE_SIZE(decoded));
+  ASSERT_TRUE(png_image_finish_read(&decoded, nullptr, rgb.data(), 0, nullptr));
+  ASSERT_EQ(rgb.size(), 36u);
+  for (int i = 0; i < 12; ++i) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(rgb[3 * i + c], colour.pixels[i][c]) << i << " " << c;
+  }
 }
 
 TEST(Png, WrongDepthAndMissingFileNameThePath) {

@@ -14,6 +14,7 @@
 #include "sim/dataset/frame_source.h"
 #include "sim/dataset/lidar_writer.h"
 #include "sim/dataset/occupancy_map.h"
+#include "sim/dataset/overview.h"
 
 namespace sim {
 
@@ -97,6 +98,7 @@ SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
     }
     trajectories.path_length_m = source.robot().DistanceAt(trajectories.times_s.back());
     WriteOccupancyMap(dir.staging() / "map", RasteriseFloor(source.world().outline));
+    if (options.overview) mmvo::WritePng(dir.staging() / "overview.png", RenderOverview(scenario));
     WriteDatasetFiles(dir.staging(), scenario, source.rig(), source.base_from_cam0(), trajectories,
                       options.gt_only);
     dir.Commit();

@@ -15,7 +15,8 @@ struct SimulateOptions {
   int max_frames = -1;           // render at most this many frames (< 0 = the whole scenario)
   int threads = 0;               // worker threads (0 = all cores); output does not depend on it
   std::optional<uint64_t> seed;  // overrides the scenario's seed (noise, jitter)
-  bool gt_only = false;          // poses and metadata only, no images
+  bool gt_only = false;          // poses and metadata only, no images or lidar scans
+  bool overview = false;         // also write overview.png (sim/dataset/overview.h)
   // Called after each frame with (frames done, frames in all); may be empty.
   std::function<void(int, int)> progress;
 

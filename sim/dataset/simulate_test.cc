@@ -70,8 +70,10 @@ TEST(Simulate, WritesTheDatasetLayout) {
   const fs::path out = fs::temp_directory_path() / "mmvo_layout";
   SimulateOptions options;
   options.max_frames = 3;
+  options.overview = true;
   const SimulateSummary summary = Simulate(MovingScene(), out, options);
   EXPECT_EQ(summary.frames, 3);
+  EXPECT_TRUE(fs::exists(out / "overview.png"));
   for (const char* file : {"calib.txt", "times.txt", "poses.txt", "start_pose.tum", "scenario.yaml",
                            "orbslam2.yaml", "meta.json", "image_0/000002.png", "image_1/000002.png",
                            "gt/cam0.tum", "gt/base.tum", "gt/objects.yaml", "gt/objects/4.tum",

@@ -26,6 +26,7 @@ struct SimulateFlags {
   int threads = 0;
   std::optional<uint64_t> seed;
   bool gt_only = false;
+  bool overview = false;
 };
 
 struct BenchRenderFlags {
@@ -66,6 +67,7 @@ int RunSimulate(const SimulateFlags& f) {
   options.threads = f.threads;
   options.seed = f.seed;
   options.gt_only = f.gt_only;
+  options.overview = f.overview;
   Progress progress("simulate " + scenario.name);
   options.progress = [&](int done, int total) { progress.Update(done, total); };
   const auto start = std::chrono::steady_clock::now();
@@ -118,8 +120,8 @@ void CommandTable::AddSimulate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Render a scenario into a dataset folder (KITTI-style images, calib.txt, times.txt,\n"
-      "poses.txt, and exact ground truth under gt/). Written atomically: on failure nothing\n"
-      "appears under the output name.");
+      "poses.txt, lidar scans under lidar/, and exact ground truth under gt/). Written\n"
+      "atomically: on failure nothing appears under the output name.");
   SimulateFlags& f = flags_->simulate;
   cmd->add_option("scenario", f.scenario, "scenario YAML file (see docs/scenarios.md)")
       ->required()
@@ -133,7 +135,11 @@ void CommandTable::AddSimulate(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", f.seed, "override the scenario's seed (sensor noise, pixel jitter)");
   cmd->add_flag("--gt-only", f.gt_only,
-                "write poses and metadata only, no images (fast, for planning paths)");
+                "write poses and metadata only, no images or lidar scans (fast, for planning\n"
+                "paths)");
+  cmd->add_flag("--overview", f.overview,
+                "also write overview.png: a bird's-eye picture of the floor plan, the robot's and\n"
+                "the movers' paths and their poses at six times (works with --gt-only)");
   runners_.emplace_back(cmd, [&f] { return RunSimulate(f); });
 }
 
