@@ -27,6 +27,7 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Bullet REQUIRED MODULE)
 
 include(cmake/mmvo_helpers.cmake)
 enable_testing()

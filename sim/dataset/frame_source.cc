@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "sim/physics/collision_check.h"
 #include "sim/world/validate.h"
 
 namespace sim {
@@ -19,10 +20,13 @@ FrameSource::FrameSource(const Scenario& scenario, bool render)
       base_from_lidar_(BaseFromLidar(scenario.lidar)) {
   CheckScenarioGeometry(scenario_, world_->outline, *robot_);
   std::vector<int> ids;
+  std::vector<const Motion*> motions;
   for (const Mover& mover : scenario_.movers) {
     movers_.push_back(MakeMoverMotion(mover, *robot_));
+    motions.push_back(movers_.back().get());
     ids.push_back(mover.id);
   }
+  CheckCollisions(scenario_, *world_, *robot_, motions);
   if (render) {
     renderer_ = std::make_unique<StereoRenderer>(*world_, scenario_.camera, ids, scenario_.seed);
     lidar_ = std::make_unique<LidarRenderer>(*world_, scenario_.lidar, ids, scenario_.seed);

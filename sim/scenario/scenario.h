@@ -153,6 +153,9 @@ struct Robot {
   int forward_back_legs = 2;             // kForwardBack: number of legs (2 = there and back)
   double pause_s = 1.0;                  // kForwardBack: standstill between legs [s]
   double start_delay_s = 0.0;            // standstill before moving [s]
+  Vec3 body_size = Vec3(0.5, 0.4, 0.5);  // the base's box (length, width, height), centred
+                                         // on the base origin, on the floor [m]; for the
+                                         // Bullet interpenetration check
 };
 
 // A scripted motion of a mover. All scripts are smooth pose(t) curves; before start_s the box

@@ -109,6 +109,9 @@ Robot ReadRobot(const Value& value) {
   map.Number("forward_back_distance_m", &robot.forward_back_distance_m, Range::Positive());
   map.Integer("forward_back_legs", &robot.forward_back_legs, 1, 1000);
   map.Number("pause_s", &robot.pause_s, Range::NonNegative());
+  if (const std::optional<Value> size = map.Find("body_size")) {
+    robot.body_size = size->Point3(Range::Positive());
+  }
   return robot;
 }
 

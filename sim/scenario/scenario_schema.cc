@@ -76,6 +76,7 @@ const std::vector<std::string> kRobot = {"mode",
                                          "max_accel_mps2",
                                          "max_turn_rate_deg_s",
                                          "start_delay_s",
+                                         "body_size",
                                          "forward_back_distance_m",
                                          "forward_back_legs",
                                          "pause_s"};

@@ -127,6 +127,7 @@ inline void ExpectSameRobot(const Robot& a, const Robot& b) {
   EXPECT_EQ(a.forward_back_distance_m, b.forward_back_distance_m);
   EXPECT_EQ(a.forward_back_legs, b.forward_back_legs);
   EXPECT_EQ(a.pause_s, b.pause_s);
+  EXPECT_EQ(a.body_size, b.body_size);
   EXPECT_EQ(a.start_delay_s, b.start_delay_s);
 }
 

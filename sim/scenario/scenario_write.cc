@@ -203,6 +203,7 @@ void WriteRobot(Writer& w, const Robot& r) {
   w.Number("max_accel_mps2", r.max_accel_mps2);
   w.Degrees("max_turn_rate_deg_s", r.max_turn_rate_rad_s);
   w.Number("start_delay_s", r.start_delay_s);
+  w.Size("body_size", r.body_size);
   if (r.mode == Robot::Mode::kForwardBack) {
     w.Number("forward_back_distance_m", r.forward_back_distance_m);
     w.Integer("forward_back_legs", r.forward_back_legs);
