@@ -119,12 +119,36 @@ TEST(Cli, BadFlagsExitWithStatus2) {
 TEST(Cli, HelpExplainsEveryFlag) {
   const Result r = RunMmvo("simulate --help");
   EXPECT_EQ(r.status, 0);
-  for (const char* flag : {"--output", "--frames", "--threads", "--seed", "--gt-only"}) {
+  for (const char* flag :
+       {"--output", "--frames", "--threads", "--seed", "--gt-only", "--overview"}) {
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
   }
   const Result bench = RunMmvo("bench render --help");
   for (const char* flag : {"--frames", "--threads", "--json"}) {
     EXPECT_NE(bench.output.find(flag), std::string::npos) << flag;
+  }
+}
+
+TEST(Cli, TrafficWritesACollisionFreeScenarioThatSimulates) {
+  const fs::path out = fs::temp_directory_path() / "mmvo_cli_traffic.yaml";
+  fs::remove(out);
+  const Result r =
+      RunMmvo("traffic scenarios/stress/traffic_base.yaml --movers 4 --seed 3 -o " + out.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("4 movers, collision-free"), std::string::npos) << r.output;
+  const fs::path data = fs::temp_directory_path() / "mmvo_cli_traffic_data";
+  const Result sim =
+      RunMmvo("simulate " + out.string() + " -o " + data.string() + " --gt-only --overview");
+  EXPECT_EQ(sim.status, 0) << sim.output;
+  EXPECT_TRUE(fs::exists(data / "overview.png"));
+  const Result full = RunMmvo("traffic scenarios/stress/traffic_base.yaml --movers 5000 -o " +
+                              out.string() + "_full");
+  EXPECT_EQ(full.status, 1) << full.output;
+  EXPECT_NE(full.output.find("no room for box"), std::string::npos) << full.output;
+  EXPECT_FALSE(fs::exists(out.string() + "_full"));
+  const Result help = RunMmvo("traffic --help");
+  for (const char* flag : {"--output", "--movers", "--seed", "--clearance", "--max-speed"}) {
+    EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
   }
 }
 

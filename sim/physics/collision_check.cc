@@ -160,6 +160,18 @@ std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
   return std::nullopt;
 }
 
+std::optional<Overlap> FindOverlap(const Scenario& scenario, const CollisionCheckOptions& o) {
+  const World world = BuildWorld(scenario);
+  const RobotMotion robot(scenario.robot, scenario.duration_s);
+  std::vector<std::unique_ptr<Motion>> owned;
+  std::vector<const Motion*> movers;
+  for (const Mover& m : scenario.movers) {
+    owned.push_back(MakeMoverMotion(m, robot));
+    movers.push_back(owned.back().get());
+  }
+  return FindOverlap(scenario, world, robot, movers, o);
+}
+
 void CheckCollisions(const Scenario& scenario, const World& world, const RobotMotion& robot,
                      const std::vector<const Motion*>& movers, const CollisionCheckOptions& o) {
   if (const auto overlap = FindOverlap(scenario, world, robot, movers, o)) {

@@ -4,6 +4,8 @@
 // sampled time make the scenario invalid.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/motion/motion.h"
@@ -29,6 +31,11 @@ struct Overlap {
 std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
                                    const RobotMotion& robot,
                                    const std::vector<const Motion*>& movers,
+                                   const CollisionCheckOptions& options = {});
+
+// The same for a scenario on its own: builds its world and motions first (about a second for
+// the textures of a paper scenario).
+std::optional<Overlap> FindOverlap(const Scenario& scenario,
                                    const CollisionCheckOptions& options = {});
 
 // Throws ScenarioError naming both bodies, the time and the depth when FindOverlap finds one.

@@ -13,17 +13,7 @@
 namespace sim {
 namespace {
 
-std::optional<Overlap> Find(const Scenario& s, CollisionCheckOptions o = {}) {
-  const World world = BuildWorld(s);
-  const RobotMotion robot(s.robot, s.duration_s);
-  std::vector<std::unique_ptr<Motion>> owned;
-  std::vector<const Motion*> movers;
-  for (const Mover& m : s.movers) {
-    owned.push_back(MakeMoverMotion(m, robot));
-    movers.push_back(owned.back().get());
-  }
-  return FindOverlap(s, world, robot, movers, o);
-}
+std::optional<Overlap> Find(const Scenario& s) { return FindOverlap(s); }
 
 Scenario Corridor() { return testing::StraightCorridor(12.0, 2.4, 2.7, 3.0); }
 

@@ -9,8 +9,10 @@
 #include "mmvo/eval/evaluate.h"
 #include "mmvo/eval/report.h"
 #include "mmvo/io/text_file.h"
+#include "sim/dataset/frame_source.h"
 #include "sim/dataset/render_bench.h"
 #include "sim/dataset/simulate.h"
+#include "sim/physics/traffic.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/mmvo/progress.h"
 #include "tools/mmvo/run_commands.h"
@@ -37,6 +39,13 @@ struct BenchRenderFlags {
   std::string json;
 };
 
+struct TrafficFlags {
+  std::string base;
+  std::string output;
+  sim::TrafficOptions options;
+  std::string name;
+};
+
 struct EvalFlags {
   std::string dataset;
   std::string estimate;
@@ -50,6 +59,7 @@ struct EvalFlags {
 // Flag storage lives as long as the command table (CLI11 binds options to it).
 struct CommandTable::Flags {
   SimulateFlags simulate;
+  TrafficFlags traffic;
   BenchRenderFlags bench_render;
   EvalFlags eval;
   RunFlags run;
@@ -141,6 +151,57 @@ void CommandTable::AddSimulate(CLI::App& app) {
                 "also write overview.png: a bird's-eye picture of the floor plan, the robot's and\n"
                 "the movers' paths and their poses at six times (works with --gt-only)");
   runners_.emplace_back(cmd, [&f] { return RunSimulate(f); });
+}
+
+namespace {
+
+int RunTraffic(const TrafficFlags& f) {
+  const sim::Scenario base = sim::LoadScenario(f.base);
+  Progress progress("traffic " + base.name, stderr, "boxes");
+  sim::Scenario s = sim::GenerateTraffic(
+      base, f.options, [&](int done, int total) { progress.Update(done, total); });
+  progress.Finish();
+  s.name = f.name.empty() ? base.name + "_traffic_" + std::to_string(f.options.movers) : f.name;
+  s.description = std::to_string(f.options.movers) + " traffic boxes (seed " +
+                  std::to_string(f.options.seed) + ") added to " + base.name;
+  // What Simulate would refuse is refused here: the Bullet sweep and the floor checks.
+  sim::FrameSource check(s, /*render=*/false);
+  const std::string header = "# Written by: mmvo traffic " + f.base + " --movers " +
+                             std::to_string(f.options.movers) + " --seed " +
+                             std::to_string(f.options.seed) + " -o " + f.output + "\n";
+  mmvo::WriteTextFile(f.output, header + sim::ScenarioToYaml(s));
+  std::printf("wrote %s: %zu movers, collision-free\n", f.output.c_str(), s.movers.size());
+  return 0;
+}
+
+}  // namespace
+
+void CommandTable::AddTraffic(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "traffic",
+      "Add seeded traffic to a scenario: boxes of random sizes and textures that patrol random\n"
+      "straight stretches of its corridors at random speeds, placed one by one so that none\n"
+      "comes within --clearance of a wall, the robot or another box; writes the resolved\n"
+      "scenario, checked by the same Bullet sweep as mmvo simulate.");
+  TrafficFlags& f = flags_->traffic;
+  cmd->add_option("base", f.base, "scenario YAML file to add the boxes to")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", f.output, "scenario YAML file to write")->required();
+  cmd->add_option("--movers", f.options.movers, "boxes to add")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", f.options.seed, "seed of sizes, textures, speeds and stretches")
+      ->capture_default_str();
+  cmd->add_option("--clearance", f.options.clearance_m,
+                  "kept between any two bodies and from the walls at every 0.05 s [m]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-speed", f.options.max_speed_mps, "fastest box [m/s] (slowest: 0.2)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--name", f.name, "scenario name (default: BASE-NAME_traffic_N)");
+  runners_.emplace_back(cmd, [&f] { return RunTraffic(f); });
 }
 
 void CommandTable::AddEval(CLI::App& app) {

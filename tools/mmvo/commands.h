@@ -14,6 +14,7 @@ class CommandTable {
   CommandTable();
   ~CommandTable();
   void AddSimulate(CLI::App& app);
+  void AddTraffic(CLI::App& app);
   void AddRun(CLI::App& app);
   void AddEval(CLI::App& app);
   void AddBench(CLI::App& app);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mmvo_cli::CommandTable commands;
   commands.AddSimulate(app);
+  commands.AddTraffic(app);
   commands.AddRun(app);
   commands.AddEval(app);
   commands.AddBench(app);
