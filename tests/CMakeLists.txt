@@ -54,6 +54,12 @@ target_compile_definitions(segmentation_gate_test PRIVATE
 mmvo_test(embree_osmesa_test SOURCES embree_osmesa_test.cc DEPS sim_dataset sim_scenario)
 # stress: the traffic scenarios written in full (2280 frames each, with 10, 20 and 50 movers;
 # about 2.5 minutes each on 2 cores). Their frames/s are in docs/simulator.md.
+add_test(NAME simulate_stress_physics_boxes
+  COMMAND ${CMAKE_COMMAND} -DMMVO=$<TARGET_FILE:mmvo>
+          -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/stress/physics_boxes.yaml
+          -DOUT=${CMAKE_BINARY_DIR}/stress_physics_boxes -DFRAMES=2280
+          -P ${PROJECT_SOURCE_DIR}/tests/simulate_and_count.cmake)
+set_tests_properties(simulate_stress_physics_boxes PROPERTIES LABELS stress TIMEOUT 1800)
 foreach(movers 10 20 50)
   add_test(NAME simulate_stress_traffic_${movers}
     COMMAND ${CMAKE_COMMAND} -DMMVO=$<TARGET_FILE:mmvo>

@@ -8,30 +8,13 @@
 #include <stdexcept>
 
 #include "mmvo/io/text_file.h"
+#include "sim/scenario/scenario_schema.h"
 #include "sim/scenario/scenario_yaml.h"
 
 namespace sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* ScriptName(MoverScript::Type type) {
-  switch (type) {
-    case MoverScript::Type::kPath:
-      return "path";
-    case MoverScript::Type::kLead:
-      return "lead";
-    case MoverScript::Type::kSquare:
-      return "square";
-    case MoverScript::Type::kRotate:
-      return "rotate";
-    case MoverScript::Type::kBackForth:
-      return "back_and_forth";
-    case MoverScript::Type::kStopGo:
-      return "stop_and_go";
-  }
-  return "unknown";
-}
 
 std::string ObjectsYaml(const Scenario& scenario) {
   YAML::Emitter out;
@@ -43,7 +26,7 @@ std::string ObjectsYaml(const Scenario& scenario) {
     out << YAML::Key << "name" << YAML::Value << m.name;
     out << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << m.size.x()
         << m.size.y() << m.size.z() << YAML::EndSeq;
-    out << YAML::Key << "motion" << YAML::Value << ScriptName(m.script.type);
+    out << YAML::Key << "motion" << YAML::Value << NameOf(ScriptTypeNames(), m.script.type);
     out << YAML::Key << "start_s" << YAML::Value << m.script.start_s;
     out << YAML::Key << "end_s" << YAML::Value << std::min(m.script.end_s, scenario.duration_s);
     out << YAML::Key << "trajectory" << YAML::Value << ("objects/" + std::to_string(m.id) + ".tum");

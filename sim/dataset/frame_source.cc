@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "sim/physics/collision_check.h"
+#include "sim/physics/physics_movers.h"
 #include "sim/world/validate.h"
 
 namespace sim {
@@ -18,14 +19,12 @@ FrameSource::FrameSource(const Scenario& scenario, bool render)
       robot_(std::make_unique<RobotMotion>(scenario.robot, scenario.duration_s)),
       base_from_cam0_(BaseFromCam0(scenario.camera)),
       base_from_lidar_(BaseFromLidar(scenario.lidar)) {
-  CheckScenarioGeometry(scenario_, world_->outline, *robot_);
-  std::vector<int> ids;
+  movers_ = MakeAllMoverMotions(scenario_, *world_, *robot_);
   std::vector<const Motion*> motions;
-  for (const Mover& mover : scenario_.movers) {
-    movers_.push_back(MakeMoverMotion(mover, *robot_));
-    motions.push_back(movers_.back().get());
-    ids.push_back(mover.id);
-  }
+  for (const auto& m : movers_) motions.push_back(m.get());
+  std::vector<int> ids;
+  for (const Mover& mover : scenario_.movers) ids.push_back(mover.id);
+  CheckScenarioGeometry(scenario_, world_->outline, *robot_, motions);
   CheckCollisions(scenario_, *world_, *robot_, motions);
   if (render) {
     renderer_ = std::make_unique<StereoRenderer>(*world_, scenario_.camera, ids, scenario_.seed);

@@ -132,8 +132,10 @@ mmvo::ImageRgb RenderOverview(const Scenario& scenario, const OverviewOptions& o
     for (size_t k = 0; k < world.mover_meshes.size(); ++k) {
       const uint32_t c = kMoverColours[k % std::size(kMoverColours)];
       const Mesh& box = world.mover_meshes[k];
+      const Eigen::Matrix3f world_from_box = truth[i].world_from_objects[k].linear().cast<float>();
       internal::DrawMesh(box, truth[i].world_from_objects[k], [&](size_t t) {
-        return box.faces[t].normal.z() > 0.5f ? c : internal::kSkip;
+        // The face looking up now: a tumbled box shows the side it lies on.
+        return (world_from_box * box.faces[t].normal).z() > 0.5f ? c : internal::kSkip;
       });
     }
     DrawRobot(truth[i].world_from_base, kRobot);

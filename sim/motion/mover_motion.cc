@@ -219,6 +219,10 @@ std::unique_ptr<Motion> MakeMoverMotion(const Mover& mover, const RobotMotion& r
       return std::make_unique<RotateBox>(mover);
     case MoverScript::Type::kBackForth:
       return std::make_unique<BackForthBox>(mover, where);
+    case MoverScript::Type::kPhysics:
+      throw std::invalid_argument(where +
+                                  ": a physics mover is simulated with its world "
+                                  "(sim/physics/physics_movers.h), not scripted");
   }
   throw std::invalid_argument(where + ": unknown script type");
 }

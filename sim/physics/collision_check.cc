@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "sim/physics/physics_movers.h"
 #include "sim/scenario/scenario_yaml.h"
 
 namespace sim {
@@ -58,6 +59,8 @@ class Sweep {
       shapes_.push_back(std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half.z())));
       movers_.push_back(Add(shapes_.back().get(),
                             "mover '" + m.name + "' (id " + std::to_string(m.id) + ")", m.where));
+      physics_.resize(objects_.size(), false);
+      physics_.back() = m.script.type == MoverScript::Type::kPhysics;
     }
     robot_height_ = scenario.robot.body_size.z();
   }
@@ -66,7 +69,8 @@ class Sweep {
   }
 
   std::optional<Overlap> At(double t, const RobotMotion& robot,
-                            const std::vector<const Motion*>& movers, double tolerance) {
+                            const std::vector<const Motion*>& movers,
+                            const CollisionCheckOptions& o) {
     Pose3 base = robot.PoseAt(t);
     base.translation().z() += robot_height_ / 2;  // the box stands on the floor
     objects_[robot_]->setWorldTransform(ToBullet(base));
@@ -82,7 +86,8 @@ class Sweep {
       for (int p = 0; p < manifold->getNumContacts(); ++p) {
         depth = std::max(depth, -double(manifold->getContactPoint(p).getDistance()));
       }
-      if (depth <= tolerance) continue;
+      const int i = manifold->getBody0()->getUserIndex(), j = manifold->getBody1()->getUserIndex();
+      if (depth <= (IsPhysics(i) || IsPhysics(j) ? o.physics_tolerance_m : o.tolerance_m)) continue;
       int a = Rank(manifold->getBody0()->getUserIndex());
       int b = Rank(manifold->getBody1()->getUserIndex());
       if (a > b) std::swap(a, b);
@@ -98,6 +103,7 @@ class Sweep {
 
  private:
   // Order of the bodies in messages: the robot, the movers in scenario order, the static world.
+  bool IsPhysics(int object) const { return object < int(physics_.size()) && physics_[object]; }
   int Rank(int object) const { return object == static_ ? int(objects_.size()) : object; }
   int ObjectOf(int rank) const { return rank == int(objects_.size()) ? static_ : rank; }
 
@@ -123,6 +129,7 @@ class Sweep {
   std::vector<std::pair<std::string, std::string>> names_;  // (name, scenario node)
   int robot_ = -1, static_ = -1;
   std::vector<int> movers_;
+  std::vector<bool> physics_;  // per object: a physics mover
   double robot_height_ = 0;
   std::pair<int, int> best_pair_;
 };
@@ -138,7 +145,7 @@ std::string Format(double v, int precision) {
 
 std::string CollisionCheckOptions::Check() const {
   if (!(step_s > 0)) return "step_s must be > 0";
-  if (!(tolerance_m >= 0)) return "tolerance_m must be >= 0";
+  if (!(tolerance_m >= 0 && physics_tolerance_m >= 0)) return "tolerances must be >= 0";
   return "";
 }
 
@@ -155,7 +162,7 @@ std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
   Sweep sweep(scenario, world);
   const int steps = int(std::floor(scenario.duration_s / o.step_s + 1e-9));
   for (int i = 0; i <= steps; ++i) {
-    if (auto overlap = sweep.At(i * o.step_s, robot, movers, o.tolerance_m)) return overlap;
+    if (auto overlap = sweep.At(i * o.step_s, robot, movers, o)) return overlap;
   }
   return std::nullopt;
 }
@@ -163,12 +170,9 @@ std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
 std::optional<Overlap> FindOverlap(const Scenario& scenario, const CollisionCheckOptions& o) {
   const World world = BuildWorld(scenario);
   const RobotMotion robot(scenario.robot, scenario.duration_s);
-  std::vector<std::unique_ptr<Motion>> owned;
+  const std::vector<std::unique_ptr<Motion>> owned = MakeAllMoverMotions(scenario, world, robot);
   std::vector<const Motion*> movers;
-  for (const Mover& m : scenario.movers) {
-    owned.push_back(MakeMoverMotion(m, robot));
-    movers.push_back(owned.back().get());
-  }
+  for (const auto& m : owned) movers.push_back(m.get());
   return FindOverlap(scenario, world, robot, movers, o);
 }
 

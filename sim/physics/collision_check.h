@@ -16,7 +16,9 @@ namespace sim {
 struct CollisionCheckOptions {
   double step_s = 0.02;        // sampling period of the sweep [s]
   double tolerance_m = 0.005;  // contacts shallower than this are touching, not overlapping [m]
-  std::string Check() const;   // empty when valid
+  double physics_tolerance_m = 0.02;  // the same for a pair with a physics mover: its contacts
+                                      // are resolved by the solver, which leaves some slop [m]
+  std::string Check() const;          // empty when valid
 };
 
 struct Overlap {

@@ -161,7 +161,7 @@ struct Robot {
 // A scripted motion of a mover. All scripts are smooth pose(t) curves; before start_s the box
 // rests at its start pose, after end_s at its last pose.
 struct MoverScript {
-  enum class Type { kPath, kLead, kSquare, kRotate, kBackForth, kStopGo };
+  enum class Type { kPath, kLead, kSquare, kRotate, kBackForth, kStopGo, kPhysics };
   Type type = Type::kPath;
   double start_s = 0;           // [s]
   double end_s = 1e9;           // [s]
@@ -178,6 +178,15 @@ struct MoverScript {
   double start_yaw_rad = 0;      // kRotate: initial yaw [rad]
   double go_s = 3.0;             // kStopGo: moving time per cycle [s]
   double stop_s = 2.0;           // kStopGo: standing time per cycle [s]
+  // kPhysics: a rigid body under gravity and friction (Bullet), from `centre` (its footprint
+  // centre), `start_yaw_deg` and `drop_height_m` above the floor; at start_s it is given
+  // `velocity` and `spin_deg_s`. The robot and scripted boxes push it.
+  Vec2 velocity = Vec2::Zero();  // kPhysics: initial horizontal velocity [m/s]
+  double spin_rad_s = 0;         // kPhysics: initial spin about the vertical [rad/s]
+  double drop_height_m = 0;      // kPhysics: its bottom's height above the floor at t = 0 [m]
+  double mass_kg = 20;           // kPhysics [kg]
+  double friction = 0.5;         // kPhysics: Coulomb coefficient against the floor and bodies
+  double restitution = 0.1;      // kPhysics: bounce (0 = none, 1 = elastic)
 };
 
 struct Mover {

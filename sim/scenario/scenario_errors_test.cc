@@ -50,6 +50,10 @@ TEST(ScenarioErrors, KeysThatDoNotApplyAreRejected) {
   ExpectScenarioError(
       WithScript("      type: path\n      waypoints: [[0, 0], [1, 0]]\n      gap_min_m: 1\n"),
       "14:7", "movers[0].script.gap_min_m", "does not apply to script type 'path'");
+  ExpectScenarioError(WithScript("      type: physics\n      yaw_rate_deg_s: 10\n"), "13:7",
+                      "movers[0].script.yaw_rate_deg_s", "does not apply to script type 'physics'");
+  ExpectScenarioError(WithScript("      type: physics\n      restitution: 1.5\n"), "13:20",
+                      "movers[0].script.restitution", "expected a number in [0, 1], got '1.5'");
   ExpectScenarioError(kBaseYaml + "  pause_s: 1\n", "9:3", "robot.pause_s",
                       "does not apply to mode 'follow_path'");
 }
@@ -97,7 +101,8 @@ TEST(ScenarioErrors, BooleansAreTrueOrFalse) {
 TEST(ScenarioErrors, UnknownEnumSpellings) {
   ExpectScenarioError(WithScript("      type: squre\n"), "12:13", "movers[0].script.type",
                       "expected a script type (one of path, lead, square, rotate, "
-                      "back_and_forth, stop_and_go), got 'squre'; did you mean 'square'?");
+                      "back_and_forth, stop_and_go, physics), got 'squre'; did you mean "
+                      "'square'?");
   ExpectScenarioError(kBaseYaml + "  mode: follow\n", "9:9", "robot.mode",
                       "expected a robot mode (one of follow_path, forward_back), got 'follow'");
   const std::string props = BaseLines(6) + "  props:\n";

@@ -164,6 +164,12 @@ MoverScript ReadScript(const Value& value) {
   map.Degrees("start_yaw_deg", &script.start_yaw_rad);
   map.Number("go_s", &script.go_s, Range::Positive());
   map.Number("stop_s", &script.stop_s, Range::NonNegative());
+  map.Point2("velocity", &script.velocity);
+  map.Degrees("spin_deg_s", &script.spin_rad_s);
+  map.Number("drop_height_m", &script.drop_height_m, Range::NonNegative());
+  map.Number("mass_kg", &script.mass_kg, Range::Positive());
+  map.Number("friction", &script.friction, Range::NonNegative());
+  map.Number("restitution", &script.restitution, Range::Closed(0, 1));
   CheckScript(map, script);
   return script;
 }

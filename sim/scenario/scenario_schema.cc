@@ -25,7 +25,8 @@ const NameTable<MoverScript::Type>& ScriptTypeNames() {
                                      {"square", T::kSquare},
                                      {"rotate", T::kRotate},
                                      {"back_and_forth", T::kBackForth},
-                                     {"stop_and_go", T::kStopGo}};
+                                     {"stop_and_go", T::kStopGo},
+                                     {"physics", T::kPhysics}};
   return table;
 }
 
@@ -82,9 +83,10 @@ const std::vector<std::string> kRobot = {"mode",
                                          "pause_s"};
 const std::vector<std::string> kMover = {"id", "name", "size", "texture", "script"};
 const std::vector<std::string> kScript = {
-    "type",          "start_s",      "end_s",  "speed_mps", "waypoints",       "gap_min_m",
-    "gap_max_m",     "gap_period_s", "centre", "side_m",    "corner_radius_m", "yaw_rate_deg_s",
-    "start_yaw_deg", "go_s",         "stop_s"};
+    "type",          "start_s",      "end_s",     "speed_mps", "waypoints",       "gap_min_m",
+    "gap_max_m",     "gap_period_s", "centre",    "side_m",    "corner_radius_m", "yaw_rate_deg_s",
+    "start_yaw_deg", "go_s",         "stop_s",    "velocity",  "drop_height_m",   "mass_kg",
+    "friction",      "restitution",  "spin_deg_s"};
 }  // namespace keys
 
 std::vector<std::string> RobotKeys(Robot::Mode mode) {
@@ -115,6 +117,10 @@ std::vector<std::string> ScriptKeys(MoverScript::Type type) {
       break;
     case MoverScript::Type::kStopGo:
       specific = {"speed_mps", "waypoints", "go_s", "stop_s"};
+      break;
+    case MoverScript::Type::kPhysics:
+      specific = {"centre",        "start_yaw_deg", "velocity", "spin_deg_s",
+                  "drop_height_m", "mass_kg",       "friction", "restitution"};
       break;
   }
   result.insert(result.end(), specific.begin(), specific.end());

@@ -196,6 +196,17 @@ TEST(ScenarioYaml, ForwardBackRobotAndOddValuesRoundTrip) {
   mover.script.type = MoverScript::Type::kRotate;
   mover.script.yaw_rate_rad_s = -0.5;  // the struct's default, negated: not a round number of deg
   s.movers.push_back(mover);
+  Mover physics;
+  physics.id = 7;
+  physics.script.type = MoverScript::Type::kPhysics;
+  physics.script.centre = Vec2(1.25, -0.5);
+  physics.script.velocity = Vec2(0.1, -2.0 / 3.0);
+  physics.script.spin_rad_s = 1.0;  // not a round number of degrees
+  physics.script.drop_height_m = 0.3;
+  physics.script.mass_kg = 12.5;
+  physics.script.friction = 0.05;
+  physics.script.restitution = 0.75;
+  s.movers.push_back(physics);
   const Scenario again = ParseScenario(ScenarioToYaml(s), "resolved.yaml");
   ExpectSameScenario(again, s);
 }

@@ -147,6 +147,12 @@ inline void ExpectSameScript(const MoverScript& a, const MoverScript& b) {
   EXPECT_EQ(a.start_yaw_rad, b.start_yaw_rad);
   EXPECT_EQ(a.go_s, b.go_s);
   EXPECT_EQ(a.stop_s, b.stop_s);
+  EXPECT_EQ(a.velocity, b.velocity);
+  EXPECT_EQ(a.spin_rad_s, b.spin_rad_s);
+  EXPECT_EQ(a.drop_height_m, b.drop_height_m);
+  EXPECT_EQ(a.mass_kg, b.mass_kg);
+  EXPECT_EQ(a.friction, b.friction);
+  EXPECT_EQ(a.restitution, b.restitution);
 }
 
 inline void ExpectSameScenario(const Scenario& a, const Scenario& b) {

@@ -228,6 +228,12 @@ void WriteScriptKey(Writer& w, const MoverScript& s, const std::string& key) {
   if (key == "start_yaw_deg") w.Degrees(key, s.start_yaw_rad);
   if (key == "go_s") w.Number(key, s.go_s);
   if (key == "stop_s") w.Number(key, s.stop_s);
+  if (key == "velocity") w.Point(key, s.velocity);
+  if (key == "spin_deg_s") w.Degrees(key, s.spin_rad_s);
+  if (key == "drop_height_m") w.Number(key, s.drop_height_m);
+  if (key == "mass_kg") w.Number(key, s.mass_kg);
+  if (key == "friction") w.Number(key, s.friction);
+  if (key == "restitution") w.Number(key, s.restitution);
 }
 
 void WriteMover(Writer& w, const Mover& m) {

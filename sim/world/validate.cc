@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/scenario/scenario_yaml.h"
 
@@ -68,9 +69,24 @@ void CheckRobot(const Scenario& scenario, const FloorOutline& outline, const Rob
 
 void CheckScenarioGeometry(const Scenario& scenario, const FloorOutline& outline,
                            const RobotMotion& robot) {
+  std::vector<std::unique_ptr<Motion>> owned;
+  std::vector<const Motion*> movers;
   CheckRobot(scenario, outline, robot);
   for (const Mover& mover : scenario.movers) {
-    CheckMover(mover, *MakeMoverMotion(mover, robot), outline, scenario.duration_s);
+    owned.push_back(MakeMoverMotion(mover, robot));
+    movers.push_back(owned.back().get());
+  }
+  CheckScenarioGeometry(scenario, outline, robot, movers);
+}
+
+void CheckScenarioGeometry(const Scenario& scenario, const FloorOutline& outline,
+                           const RobotMotion& robot, const std::vector<const Motion*>& movers) {
+  if (movers.size() != scenario.movers.size()) {
+    throw std::invalid_argument("CheckScenarioGeometry: one motion per mover expected");
+  }
+  CheckRobot(scenario, outline, robot);
+  for (size_t k = 0; k < movers.size(); ++k) {
+    CheckMover(scenario.movers[k], *movers[k], outline, scenario.duration_s);
   }
 }
 

@@ -11,5 +11,8 @@ namespace sim {
 // mover, the time and what is wrong.
 void CheckScenarioGeometry(const Scenario& scenario, const FloorOutline& outline,
                            const RobotMotion& robot);
+// The same with every mover's motion given (physics movers have no script to build one from).
+void CheckScenarioGeometry(const Scenario& scenario, const FloorOutline& outline,
+                           const RobotMotion& robot, const std::vector<const Motion*>& movers);
 
 }  // namespace sim
