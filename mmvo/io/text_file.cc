@@ -1,5 +1,6 @@
 #include "mmvo/io/text_file.h"
 
+#include <charconv>
 #include <fstream>
 #include <stdexcept>
 
@@ -10,6 +11,12 @@ void WriteTextFile(const std::filesystem::path& path, const std::string& text) {
   out << text;
   out.flush();
   if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+std::string FormatShortest(double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  return std::string(text, result.ptr);
 }
 
 }  // namespace mmvo

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "mmvo/io/text_file.h"
+
 namespace mmvo {
 namespace {
 
@@ -106,6 +108,13 @@ TEST(Kitti, MalformedFilesNameFileAndLine) {
               ReadKittiCalib(dir / "mmvo_bad_calib.txt", 1, 1);
             }).find("mmvo_bad_calib.txt:1"),
             std::string::npos);
+}
+
+TEST(FormatShortest, ReadsBackExactlyWithTheFewestDigits) {
+  EXPECT_EQ(FormatShortest(0.1), "0.1");
+  EXPECT_EQ(FormatShortest(30.0), "30");
+  EXPECT_EQ(FormatShortest(-2.356194490192345), "-2.356194490192345");
+  EXPECT_EQ(std::stod(FormatShortest(1.0 / 3.0)), 1.0 / 3.0);
 }
 
 }  // namespace

@@ -28,7 +28,9 @@ FrameSource::FrameSource(const Scenario& scenario, bool render)
   CheckCollisions(scenario_, *world_, *robot_, motions);
   if (render) {
     renderer_ = std::make_unique<StereoRenderer>(*world_, scenario_.camera, ids, scenario_.seed);
-    lidar_ = std::make_unique<LidarRenderer>(*world_, scenario_.lidar, ids, scenario_.seed);
+    if (scenario_.lidar.enabled) {  // its own Embree device and BVH: only when it is used
+      lidar_ = std::make_unique<LidarRenderer>(*world_, scenario_.lidar, ids, scenario_.seed);
+    }
   }
 }
 
@@ -83,7 +85,10 @@ ScanState FrameSource::LidarState(int scan) const {
 }
 
 LidarScan FrameSource::Scan(int scan) {
-  if (!lidar_) throw std::logic_error("FrameSource::Scan needs a source built with render = true");
+  if (!lidar_) {
+    throw std::logic_error(
+        "FrameSource::Scan needs render = true and the scenario's lidar enabled");
+  }
   return lidar_->Scan(LidarState(scan));
 }
 

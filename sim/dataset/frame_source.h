@@ -32,7 +32,8 @@ class FrameSource {
   FrameState State(int index) const;
   StereoFrame Render(int index);
 
-  // Lidar scans: one every 1 / rate_hz from t = 0. Scan needs render = true.
+  // Lidar scans: one every 1 / rate_hz from t = 0. Scan needs render = true and the lidar
+  // enabled.
   double ScanTime(int scan) const;
   ScanState LidarState(int scan) const;
   LidarScan Scan(int scan);

@@ -1,6 +1,5 @@
 #include "sim/dataset/lidar_writer.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -28,27 +27,20 @@ void AppendRange(std::string* line, float r) {
   line->append(text);
 }
 
-// Shortest text that reads back to the same double.
-std::string Shortest(double v) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof(text), v);
-  return std::string(text, result.ptr);
-}
-
 std::string Header(const LidarModel& m, const Pose3& base_from_lidar) {
   const Vec3 t = base_from_lidar.translation();
   std::string out = "# ROS sensor_msgs/LaserScan fields of every scan (docs/formats.md)\n";
   out += "frame_id: laser\n";
-  out += "angle_min: " + Shortest(-m.fov_rad / 2) + "\n";
-  out += "angle_max: " + Shortest(m.fov_rad / 2) + "\n";
-  out += "angle_increment: " + Shortest(m.AngleIncrement()) + "\n";
-  out += "time_increment: " + Shortest(m.TimeIncrement()) + "\n";
-  out += "scan_time: " + Shortest(1.0 / m.rate_hz) + "\n";
-  out += "range_min: " + Shortest(m.range_min_m) + "\n";
-  out += "range_max: " + Shortest(m.range_max_m) + "\n";
+  out += "angle_min: " + mmvo::FormatShortest(-m.fov_rad / 2) + "\n";
+  out += "angle_max: " + mmvo::FormatShortest(m.fov_rad / 2) + "\n";
+  out += "angle_increment: " + mmvo::FormatShortest(m.AngleIncrement()) + "\n";
+  out += "time_increment: " + mmvo::FormatShortest(m.TimeIncrement()) + "\n";
+  out += "scan_time: " + mmvo::FormatShortest(1.0 / m.rate_hz) + "\n";
+  out += "range_min: " + mmvo::FormatShortest(m.range_min_m) + "\n";
+  out += "range_max: " + mmvo::FormatShortest(m.range_max_m) + "\n";
   out += "beams: " + std::to_string(m.beams) + "\n";
-  out += "base_from_lidar_xyz: [" + Shortest(t.x()) + ", " + Shortest(t.y()) + ", " +
-         Shortest(t.z()) + "]\n";
+  out += "base_from_lidar_xyz: [" + mmvo::FormatShortest(t.x()) + ", " +
+         mmvo::FormatShortest(t.y()) + ", " + mmvo::FormatShortest(t.z()) + "]\n";
   return out;
 }
 

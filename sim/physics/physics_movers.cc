@@ -68,6 +68,7 @@ class PhysicsWorld {
     floor.state = std::make_unique<btDefaultMotionState>();
     floor.body = std::make_unique<btRigidBody>(0, floor.state.get(), floor.shape.get());
     floor.body->setFriction(1.0);
+    floor.body->setRestitution(1.0);  // Bullet multiplies: the box's own restitution counts
     Add(std::move(floor));
     triangles_ = std::make_unique<btTriangleMesh>();
     for (size_t k = 0; k < mesh.triangles.size(); ++k) {
@@ -87,6 +88,7 @@ class PhysicsWorld {
     b.state = std::make_unique<btDefaultMotionState>();
     b.body = std::make_unique<btRigidBody>(0, b.state.get(), b.shape.get());
     b.body->setFriction(1.0);
+    b.body->setRestitution(1.0);
     Add(std::move(b));
   }
 
@@ -100,6 +102,7 @@ class PhysicsWorld {
     // Bumpers and box sides are smoother than the floor: with 1 here, the vertical friction
     // at the pusher's face would hold a tall box upright that the push should tip over.
     b.body->setFriction(0.3);
+    b.body->setRestitution(1.0);
     Add(std::move(b));
   }
 
@@ -207,8 +210,11 @@ std::vector<std::unique_ptr<Motion>> SimulatePhysicsMovers(
     for (size_t d = 0; d < dynamic.size(); ++d) {
       const MoverScript& s = scenario.movers[dynamic[d]].script;
       if (!kicked[d] && t >= s.start_s - 1e-12) {
-        bodies[d]->setLinearVelocity(btVector3(s.velocity.x(), s.velocity.y(), 0));
-        bodies[d]->setAngularVelocity(btVector3(0, 0, s.spin_rad_s));
+        // Added to what it has: a box still falling keeps falling.
+        bodies[d]->setLinearVelocity(bodies[d]->getLinearVelocity() +
+                                     btVector3(s.velocity.x(), s.velocity.y(), 0));
+        bodies[d]->setAngularVelocity(bodies[d]->getAngularVelocity() +
+                                      btVector3(0, 0, s.spin_rad_s));
         kicked[d] = true;
       }
     }

@@ -58,6 +58,21 @@ TEST(PhysicsMovers, ADroppedBoxFallsFreelyThenRestsOnTheFloor) {
   EXPECT_NEAR(Eigen::AngleAxisd(rest.linear()).angle(), 0.0, 0.01);
 }
 
+TEST(PhysicsMovers, ABouncyBoxRisesAboutESquaredTimesItsDrop) {
+  Scenario s = Corridor(1.5);
+  s.movers.push_back(PhysicsBox(1, Vec2(7, 0), Vec3(0.5, 0.5, 0.5)));
+  s.movers[0].script.drop_height_m = 0.6;
+  s.movers[0].script.restitution = 0.6;
+  const auto motions = Motions(s);
+  double apex = 0;  // the bottom's highest point after the first contact (t > 0.4 s)
+  for (double t = 0.4; t < 1.0; t += 0.002) {
+    apex = std::max(apex, motions[0]->PoseAt(t).translation().z() - 0.25);
+  }
+  EXPECT_GT(apex, 0.5 * 0.36 * 0.6);  // e^2 h = 0.22 m
+  EXPECT_LT(apex, 1.5 * 0.36 * 0.6);
+  std::printf("bounced to %.3f m (e^2 h = %.3f m)\n", apex, 0.36 * 0.6);
+}
+
 TEST(PhysicsMovers, ASlidingBoxStopsAfterVSquaredOverTwoMuG) {
   Scenario s = Corridor(2.0);
   s.movers.push_back(PhysicsBox(1, Vec2(5, 0), Vec3(0.5, 0.5, 0.3)));

@@ -133,7 +133,9 @@ std::string TrafficOptions::Check() const {
     return "max_start_s, clearance_m >= 0 and sample_s > 0 expected";
   }
   if (attempts_per_mover < 1) return "attempts_per_mover must be >= 1";
-  if (first_id < 1 || first_id + movers - 1 > 65535) return "ids must stay in [1, 65535]";
+  if (movers > 65535 || first_id < 1 || first_id > 65535 - movers + 1) {
+    return "ids must stay in [1, 65535]";
+  }
   return "";
 }
 
@@ -146,6 +148,19 @@ Scenario GenerateTraffic(const Scenario& base, const TrafficOptions& o,
     throw std::invalid_argument("traffic: the base scenario has no corridor to drive in");
   }
   Scenario s = base;
+  int first_id = o.first_id;
+  for (const Mover& m : s.movers) {
+    if (m.script.type == MoverScript::Type::kPhysics) {
+      throw std::invalid_argument(m.where + ": traffic: the base scenario's mover '" + m.name +
+                                  "' is a physics mover; traffic is placed around scripted "
+                                  "motions only");
+    }
+    first_id = std::max(first_id, m.id + 1);  // ids stay unique
+  }
+  if (first_id + o.movers - 1 > 65535) {
+    throw std::invalid_argument("traffic: ids past 65535 (the base's ids end at " +
+                                std::to_string(first_id - 1) + ")");
+  }
   const FloorOutline outline = BuildFloorOutline(s.floor_plan);
   const RobotMotion robot(s.robot, s.duration_s);
   std::vector<std::vector<Footprint>> placed;
@@ -159,7 +174,7 @@ Scenario GenerateTraffic(const Scenario& base, const TrafficOptions& o,
     bool done = false;
     for (int attempt = 0; attempt < o.attempts_per_mover && !done; ++attempt) {
       const double room = 1.0 - double(attempt) / o.attempts_per_mover;
-      Mover m = Candidate(s, o, o.first_id + n, room, draw);
+      Mover m = Candidate(s, o, first_id + n, room, draw);
       const auto sweep =
           Sweep(*MakeMoverMotion(m, robot), m.size.head<2>() / 2, s.duration_s, o.sample_s);
       if (!ClearOfWalls(sweep, outline, o.clearance_m)) continue;

@@ -30,8 +30,8 @@ struct TrafficOptions {
   double clearance_m = 0.15;     // kept between any two bodies and from the walls [m]
   double sample_s = 0.05;        // sampling period of the clearance check [s]
   int attempts_per_mover = 400;  // candidates tried before giving up [count]
-  int first_id = 101;            // instance id of the first box, then +1
-  std::string Check() const;     // empty when valid
+  int first_id = 101;         // instance id of the first box, then +1 (after the base's largest id)
+  std::string Check() const;  // empty when valid
 };
 
 // `base` with options.movers boxes added (its own movers are kept and avoided). Throws

@@ -75,9 +75,9 @@ OsmesaView::OsmesaView(const World& world, std::vector<int> mover_ids, int width
   if (mover_ids_.size() != world.mover_meshes.size()) {
     throw std::invalid_argument("OsmesaView: one id per mover mesh expected");
   }
+  canvas_.assign(size_t(width) * height * 4, 0);  // first: nothing to release if it throws
   context_ = OSMesaCreateContextExt(OSMESA_RGBA, 32, 0, 0, nullptr);
   if (!context_) throw std::runtime_error("OSMesa: cannot create a context with a 32-bit depth");
-  canvas_.assign(size_t(width) * height * 4, 0);
 }
 
 OsmesaView::~OsmesaView() {

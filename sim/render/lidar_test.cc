@@ -124,6 +124,30 @@ TEST(Lidar, EachBeamIsCastFromThePoseAtItsOwnTime) {
   EXPECT_NEAR(moved, 1.0 * (m.beams - 1) * m.TimeIncrement(), 1e-6) << "18.75 ms at 1 m/s";
 }
 
+TEST(Lidar, TheSweepSeesTheRobotMoveBetweenItsFirstAndLastBeam) {
+  // Beams 0 and 1080 point at -135 and +135 deg: both hit the back wall (x = 0) of a wide
+  // corridor, at x / cos 45 deg. The robot drives away from it at 1 m/s, so the last beam,
+  // 18.75 ms after the first, sees the wall 1.875 cm farther along x.
+  Scenario s = testing::StraightCorridor(20.0, 8.0, 2.7, 1.0);
+  s.robot.path = {Vec2(1, 0), Vec2(17, 0)};
+  s.robot.speed_mps = 1.0;
+  s.robot.max_accel_mps2 = 1.0;
+  s.robot.start_delay_s = 0;
+  s.lidar.noise = false;
+  FrameSource source(s, true);
+  const int scan = 100;  // 2.5 s: cruising, lidar at x = 2.65 m
+  const LidarScan ranges = source.Scan(scan);
+  const ScanState state = source.LidarState(scan);
+  const double first_x = state.world_from_lidar.front().translation().x();
+  const double last_x = state.world_from_lidar.back().translation().x();
+  ASSERT_NEAR(last_x - first_x, 0.01875, 1e-4);
+  const double c = std::cos(M_PI / 4);
+  EXPECT_NEAR(ranges.ranges.front(), first_x / c, 0.001);
+  EXPECT_NEAR(ranges.ranges.back(), last_x / c, 0.001);
+  EXPECT_NEAR(ranges.ranges.back() - ranges.ranges.front(), (last_x - first_x) / c, 0.001)
+      << "a renderer casting every beam from one pose gives 0";
+}
+
 // world_from_object at a beam's time as Embree moves the instance: linear between the scan's
 // three steps (first, middle, last beam).
 Eigen::Matrix4d InterpolatedPose(const ScanState& state, int mover, double fraction) {

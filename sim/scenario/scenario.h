@@ -126,16 +126,20 @@ struct LidarModel {
   double range_min_m = 0.1;           // closer returns are reported as -inf (REP 117) [m]
   double range_max_m = 30.0;          // no return within this is +inf (REP 117) [m]
   double rate_hz = 40.0;              // scans per second [1/s]
-  double sweep_s = 0.025;             // one turn of the mirror; beams are 1/1440 of it apart [s]
+  double sweep_s = 0.025;             // one turn of the mirror [s]
   double sigma_near_m = 0.01;         // range noise standard deviation up to split_m [m]
   double sigma_far_m = 0.03;          // and beyond it [m]
   double split_m = 10.0;              // [m]
   double mount_height_m = 0.30;       // scan plane above the floor [m]
   double mount_forward_m = 0.15;      // ahead of the robot base origin [m]
   bool noise = true;                  // false = exact ranges (for tests)
-  // Time between beams [s]: the UTM-30LX has 1440 steps per turn.
-  double TimeIncrement() const { return sweep_s / 1440.0; }
-  double AngleIncrement() const { return fov_rad / double(beams - 1); }
+  // Angle between beams [rad]: the field of view over beams - 1 gaps, or over `beams` for a
+  // full turn (the last beam would repeat the first).
+  double AngleIncrement() const {
+    return fov_rad >= 2 * M_PI - 1e-12 ? fov_rad / beams : fov_rad / double(beams - 1);
+  }
+  // Time between beams [s]: the mirror turns once per sweep_s (1/1440 of it at 0.25 deg).
+  double TimeIncrement() const { return sweep_s * AngleIncrement() / (2 * M_PI); }
 };
 
 // Robot base: a differential drive that follows a path, or drives forward and back.

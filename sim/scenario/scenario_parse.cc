@@ -73,18 +73,14 @@ LidarModel ReadLidar(const Value& value) {
   map.Number("mount_forward_m", &lidar.mount_forward_m);
   map.Bool("noise", &lidar.noise);
   if (lidar.range_max_m <= lidar.range_min_m) {
-    map.At("range_max_m")
+    map.At(map.Has("range_max_m") ? "range_max_m" : "range_min_m")
         .Fail("expected range_max_m > range_min_m = " + FormatNumber(lidar.range_min_m) + ", got " +
               FormatNumber(lidar.range_max_m));
   }
   if (lidar.sweep_s > 1.0 / lidar.rate_hz) {
-    map.At("sweep_s").Fail(
-        "expected sweep_s <= 1 / rate_hz = " + FormatNumber(1.0 / lidar.rate_hz) + " s, got " +
-        FormatNumber(lidar.sweep_s));
-  }
-  if ((lidar.beams - 1) * lidar.TimeIncrement() > lidar.sweep_s) {
-    map.At("beams").Fail("expected at most 1441 beams per sweep (1440 steps per turn), got " +
-                         std::to_string(lidar.beams));
+    map.At(map.Has("sweep_s") ? "sweep_s" : "rate_hz")
+        .Fail("expected sweep_s <= 1 / rate_hz = " + FormatNumber(1.0 / lidar.rate_hz) +
+              " s, got " + FormatNumber(lidar.sweep_s));
   }
   return lidar;
 }

@@ -57,10 +57,12 @@ TEST(ScenarioRange, ExposureFitsInAFrame) {
 TEST(ScenarioRange, LidarWindowSweepAndBeams) {
   ExpectScenarioError(kBaseYaml + "lidar:\n  range_max_m: 0.05\n", "10:16", "lidar.range_max_m",
                       "expected range_max_m > range_min_m = 0.1, got 0.05");
-  ExpectScenarioError(kBaseYaml + "lidar:\n  rate_hz: 100\n", "10:3", "lidar",
+  ExpectScenarioError(kBaseYaml + "lidar:\n  rate_hz: 100\n", "10:12", "lidar.rate_hz",
                       "expected sweep_s <= 1 / rate_hz = 0.01 s, got 0.025");
-  ExpectScenarioError(kBaseYaml + "lidar:\n  beams: 2000\n", "10:10", "lidar.beams",
-                      "expected at most 1441 beams per sweep (1440 steps per turn), got 2000");
+  ExpectScenarioError(kBaseYaml + "lidar:\n  range_min_m: 40\n", "10:16", "lidar.range_min_m",
+                      "expected range_max_m > range_min_m = 40, got 30");
+  ExpectScenarioError(kBaseYaml + "lidar:\n  beams: 1\n", "10:10", "lidar.beams",
+                      "expected an integer in [2, 100000], got '1'");
   ExpectScenarioError(kBaseYaml + "lidar:\n  fov_deg: 0\n", "10:12", "lidar.fov_deg",
                       "expected a number in (0, 360], got '0'");
 }

@@ -124,6 +124,8 @@ std::vector<std::string> ScriptKeys(MoverScript::Type type) {
       break;
   }
   result.insert(result.end(), specific.begin(), specific.end());
+  // A physics box moves until it comes to rest: there is no end to its script.
+  if (type == MoverScript::Type::kPhysics) std::erase(result, std::string("end_s"));
   return result;
 }
 

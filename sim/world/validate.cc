@@ -71,7 +71,7 @@ void CheckScenarioGeometry(const Scenario& scenario, const FloorOutline& outline
                            const RobotMotion& robot) {
   std::vector<std::unique_ptr<Motion>> owned;
   std::vector<const Motion*> movers;
-  CheckRobot(scenario, outline, robot);
+  CheckRobot(scenario, outline, robot);  // before the movers: their scripts may need the robot
   for (const Mover& mover : scenario.movers) {
     owned.push_back(MakeMoverMotion(mover, robot));
     movers.push_back(owned.back().get());

@@ -166,9 +166,17 @@ int RunTraffic(const TrafficFlags& f) {
                   std::to_string(f.options.seed) + ") added to " + base.name;
   // What Simulate would refuse is refused here: the Bullet sweep and the floor checks.
   sim::FrameSource check(s, /*render=*/false);
-  const std::string header = "# Written by: mmvo traffic " + f.base + " --movers " +
-                             std::to_string(f.options.movers) + " --seed " +
-                             std::to_string(f.options.seed) + " -o " + f.output + "\n";
+  std::string command = "mmvo traffic " + f.base + " --movers " + std::to_string(f.options.movers) +
+                        " --seed " + std::to_string(f.options.seed);
+  const sim::TrafficOptions defaults;
+  if (f.options.clearance_m != defaults.clearance_m) {
+    command += " --clearance " + mmvo::FormatShortest(f.options.clearance_m);
+  }
+  if (f.options.max_speed_mps != defaults.max_speed_mps) {
+    command += " --max-speed " + mmvo::FormatShortest(f.options.max_speed_mps);
+  }
+  if (!f.name.empty()) command += " --name " + f.name;
+  const std::string header = "# Written by: " + command + " -o " + f.output + "\n";
   mmvo::WriteTextFile(f.output, header + sim::ScenarioToYaml(s));
   std::printf("wrote %s: %zu movers, collision-free\n", f.output.c_str(), s.movers.size());
   return 0;
