@@ -69,10 +69,14 @@ std::string OverviewOptions::Check() const {
 }
 
 mmvo::ImageRgb RenderOverview(const Scenario& scenario, const OverviewOptions& o) {
+  return RenderOverview(scenario, FrameSource(scenario, /*render=*/false), o);
+}
+
+mmvo::ImageRgb RenderOverview(const Scenario& scenario, const FrameSource& source,
+                              const OverviewOptions& o) {
   if (const std::string e = o.Check(); !e.empty()) {
     throw std::invalid_argument("overview options: " + e);
   }
-  const FrameSource source(scenario, /*render=*/false);
   const World& world = source.world();
   Bounds bounds;
   for (const auto& loop : world.outline.loops) {

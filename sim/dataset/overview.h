@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mmvo/io/image.h"
+#include "sim/dataset/frame_source.h"
 #include "sim/scenario/scenario.h"
 
 namespace sim {
@@ -22,5 +23,9 @@ struct OverviewOptions {
 // Draws the whole scenario (every frame's poses). Throws ScenarioError for a scenario whose
 // geometry is invalid, std::runtime_error when OSMesa fails.
 mmvo::ImageRgb RenderOverview(const Scenario& scenario, const OverviewOptions& options = {});
+// The same from a FrameSource already built for `scenario` (no second world build or physics
+// run).
+mmvo::ImageRgb RenderOverview(const Scenario& scenario, const FrameSource& source,
+                              const OverviewOptions& options = {});
 
 }  // namespace sim

@@ -98,7 +98,9 @@ SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
     }
     trajectories.path_length_m = source.robot().DistanceAt(trajectories.times_s.back());
     WriteOccupancyMap(dir.staging() / "map", RasteriseFloor(source.world().outline));
-    if (options.overview) mmvo::WritePng(dir.staging() / "overview.png", RenderOverview(scenario));
+    if (options.overview) {
+      mmvo::WritePng(dir.staging() / "overview.png", RenderOverview(scenario, source));
+    }
     WriteDatasetFiles(dir.staging(), scenario, source.rig(), source.base_from_cam0(), trajectories,
                       options.gt_only);
     dir.Commit();
