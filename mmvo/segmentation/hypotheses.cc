@@ -64,26 +64,32 @@ using FromTree =
 
 }  // namespace
 
+std::vector<std::vector<int>> NearestNeighbours(std::span<const Correspondence> c, int k) {
+  std::vector<std::vector<int>> neighbours(c.size());
+  if (c.empty() || k < 1) return neighbours;
+  const FromPoints points{c};
+  FromTree tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree.buildIndex();
+  const size_t wanted = std::min(c.size(), size_t(k) + 1);
+  std::vector<uint32_t> found(wanted);
+  std::vector<double> distance2(wanted);
+  for (size_t i = 0; i < c.size(); ++i) {
+    const size_t n = tree.knnSearch(c[i].from.data(), wanted, found.data(), distance2.data());
+    for (size_t q = 0; q < n && int(neighbours[i].size()) < k; ++q) {
+      if (found[q] != i) neighbours[i].push_back(int(found[q]));
+    }
+  }
+  return neighbours;
+}
+
 HypothesisSampler::HypothesisSampler(std::span<const Correspondence> correspondences,
                                      const HypothesisSamplingOptions& options)
     : c_(correspondences), options_(options) {
   if (std::string e = options.Check(); !e.empty()) {
     throw std::invalid_argument("hypothesis sampling options: " + e);
   }
-  // Every point's nearest neighbours, once (a k-d tree): draws over all points use them.
-  const FromPoints points{c_};
-  FromTree tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  tree.buildIndex();
-  const size_t k = std::min(c_.size(), size_t(options.neighbours) + 1);
-  std::vector<uint32_t> found(k);
-  std::vector<double> distance2(k);
-  neighbours_.resize(c_.size());
-  for (size_t i = 0; i < c_.size(); ++i) {
-    const size_t n = tree.knnSearch(c_[i].from.data(), k, found.data(), distance2.data());
-    for (size_t q = 0; q < n; ++q) {
-      if (found[q] != i) neighbours_[i].push_back(int(found[q]));
-    }
-  }
+  // Every point's nearest neighbours, once: draws over all points use them.
+  neighbours_ = NearestNeighbours(c_, options.neighbours);
 }
 
 bool HypothesisSampler::KeepsDistances(int a, int b) const {

@@ -28,6 +28,11 @@ struct HypothesisSamplingOptions {
 std::optional<Pose3> TriadMotion(const Correspondence& a, const Correspondence& b,
                                  const Correspondence& c);
 
+// Each point's `k` nearest neighbours in the first key frame (a k-d tree), nearest first,
+// itself left out.
+std::vector<std::vector<int>> NearestNeighbours(std::span<const Correspondence> correspondences,
+                                                int k);
+
 // Draws hypotheses seeded at given points, the partners taken from `pool` (a subset of the
 // correspondences, e.g. one cluster). Uses raw mt19937 words, so samples are the same on every
 // platform.
@@ -38,6 +43,8 @@ class HypothesisSampler {
   // One hypothesis seeded at `seed` (which must be in `pool`), or empty when no valid sample
   // was found.
   std::optional<Pose3> Sample(int seed, std::span<const int> pool, std::mt19937& generator) const;
+  // Each point's options.neighbours nearest points in the first key frame, nearest first.
+  const std::vector<std::vector<int>>& neighbours() const { return neighbours_; }
 
  private:
   bool KeepsDistances(int a, int b) const;

@@ -76,5 +76,18 @@ TEST(NormalisedResiduals, MatchesTheDoublePrecisionResidual) {
   }
 }
 
+TEST(NearestNeighbours, AreTheClosestOtherPointsNearestFirst) {
+  std::vector<Correspondence> c;
+  for (double x : {0.0, 1.0, 3.0, 6.0}) c.push_back({Vec3(x, 0, 2), Vec3(x, 0, 2), 0.01});
+  const auto two = NearestNeighbours(c, 2);
+  ASSERT_EQ(two.size(), 4u);
+  EXPECT_EQ(two[0], (std::vector<int>{1, 2}));
+  EXPECT_EQ(two[2], (std::vector<int>{1, 0}));
+  EXPECT_EQ(two[3], (std::vector<int>{2, 1}));
+  EXPECT_EQ(NearestNeighbours(c, 10)[1], (std::vector<int>{0, 2, 3})) << "at most the others";
+  EXPECT_TRUE(NearestNeighbours(c, 0)[0].empty());
+  EXPECT_TRUE(NearestNeighbours({}, 3).empty());
+}
+
 }  // namespace
 }  // namespace mmvo

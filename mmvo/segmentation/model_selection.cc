@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "mmvo/segmentation/hypotheses.h"
@@ -40,6 +41,7 @@ std::vector<int> Union(const std::vector<int>& a, const std::vector<int>& b) {
   std::vector<int> u(a);
   u.insert(u.end(), b.begin(), b.end());
   std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
   return u;
 }
 
@@ -82,30 +84,55 @@ double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions&
   const double na = double(a.members.size()), nb = double(b.members.size());
   const double scale = (na * a.scale + nb * b.scale) / (na + nb);
   const double variance = scale * scale, gate = o.inlier_chi2 * variance;
-  const double separate = TruncatedCost(c, a.members, a.to_from_from, gate) +
-                          TruncatedCost(c, b.members, b.to_from_from, gate);
+  // A point may be in both parts (a motion carried over from an earlier round overlaps the
+  // new clusters): it counts once, at its better motion.
+  std::vector<double> cost(c.size(), std::numeric_limits<double>::infinity());
+  for (const FittedMotion* part : {&a, &b}) {
+    for (int i : part->members) {
+      cost[i] = std::min(cost[i], std::min(NormalisedResidual2(c[i], part->to_from_from), gate));
+    }
+  }
+  double separate = 0;
+  for (int i : both) separate += cost[i];
   const double rise = (TruncatedCost(c, both, joint, gate) - separate) / variance;
   return rise / (6.0 * std::log(na + nb));
 }
 
 // Merges the pair of motions that are most alike while the best pair is indistinguishable.
+// The pairs' costs are kept: a merge changes only those of the merged motion.
 void MergeAlike(std::span<const Correspondence> c, const ModelSelectionOptions& o,
                 std::vector<FittedMotion>* motions) {
-  while (motions->size() > 1) {
+  const size_t n = motions->size();
+  std::vector<std::vector<double>> cost(n, std::vector<double>(n));
+  for (size_t a = 0; a < n; ++a) {
+    for (size_t b = a + 1; b < n; ++b) cost[a][b] = MergeCost(c, o, (*motions)[a], (*motions)[b]);
+  }
+  std::vector<bool> alive(n, true);
+  for (size_t remaining = n; remaining > 1; --remaining) {
     double best = std::numeric_limits<double>::infinity();
     size_t best_a = 0, best_b = 0;
-    for (size_t a = 0; a < motions->size(); ++a) {
-      for (size_t b = a + 1; b < motions->size(); ++b) {
-        const double cost = MergeCost(c, o, (*motions)[a], (*motions)[b]);
-        if (cost < best) best = cost, best_a = a, best_b = b;
+    for (size_t a = 0; a < n; ++a) {
+      for (size_t b = a + 1; b < n; ++b) {
+        if (alive[a] && alive[b] && cost[a][b] < best) best = cost[a][b], best_a = a, best_b = b;
       }
     }
-    if (!(best <= 1.0)) return;
+    if (!(best <= 1.0)) break;
     auto merged = FitRobustly(c, Union((*motions)[best_a].members, (*motions)[best_b].members), o);
-    if (!merged) return;
+    if (!merged) break;
     (*motions)[best_a] = std::move(*merged);
-    motions->erase(motions->begin() + best_b);
+    alive[best_b] = false;
+    for (size_t k = 0; k < n; ++k) {
+      if (k == best_a || !alive[k]) continue;
+      const double updated =
+          MergeCost(c, o, (*motions)[std::min(k, best_a)], (*motions)[std::max(k, best_a)]);
+      cost[std::min(k, best_a)][std::max(k, best_a)] = updated;
+    }
   }
+  std::vector<FittedMotion> kept;
+  for (size_t k = 0; k < n; ++k) {
+    if (alive[k]) kept.push_back(std::move((*motions)[k]));
+  }
+  *motions = std::move(kept);
 }
 
 // Drops motions whose noise scale is far above the best one's: every rigid body is seen by the
@@ -117,33 +144,84 @@ void DropWide(const ModelSelectionOptions& o, std::vector<FittedMotion>* motions
                 [&](const FittedMotion& m) { return m.scale > o.max_relative_scale * tightest; });
 }
 
-// Each point to its most probable motion among those whose gate admits it (a Gaussian
-// mixture: the residual at the motion's own scale, its density's normaliser, and its share of
-// the points as prior, so an ambiguous far point goes to the larger body); motions are then
-// refitted on their points and the small ones dropped.
+// Each point's normalised residual^2 under each motion (row-major, point by motion), or
+// infinity where the motion's gate does not admit the point.
+std::vector<double> GatedResiduals(std::span<const Correspondence> c,
+                                   const ModelSelectionOptions& o,
+                                   const std::vector<FittedMotion>& motions) {
+  std::vector<double> r2(c.size() * motions.size());
+  for (size_t k = 0; k < motions.size(); ++k) {
+    const double gate = Gate(o, motions[k]);
+    for (size_t i = 0; i < c.size(); ++i) {
+      const double r = NormalisedResidual2(c[i], motions[k].to_from_from);
+      r2[i * motions.size() + k] = r <= gate ? r : std::numeric_limits<double>::infinity();
+    }
+  }
+  return r2;
+}
+
+// Each point's most probable motion among those whose gate admits it (kOutlier if none): a
+// Gaussian mixture, the residual at the motion's own scale plus its density's normaliser
+// (3 ln scale^2) plus -2 log of the motion's prior at that point, `prior(i, k)`.
+template <class Prior>
+std::vector<int> MostProbable(size_t n, std::span<const double> gated_r2,
+                              const std::vector<FittedMotion>& motions, const Prior& prior) {
+  const size_t count = motions.size();
+  std::vector<int> labels(n, Segmentation::kOutlier);
+  for (size_t i = 0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < count; ++k) {
+      const double r2 = gated_r2[i * count + k];
+      if (r2 == std::numeric_limits<double>::infinity()) continue;
+      const double scale = motions[k].scale;
+      const double cost =
+          r2 / (scale * scale) + 6 * std::log(scale) - 2 * std::log(prior(int(i), k));
+      if (cost < best) best = cost, labels[i] = int(k);
+    }
+  }
+  return labels;
+}
+
+// Every point to its most probable motion, then motions refitted on their points and the
+// small ones dropped. The prior first is each motion's share of the points, so an ambiguous
+// far point goes to the larger body. With `neighbours`, sweeps follow in which the prior is
+// the share of the point's nearest points that each motion held in the sweep before (mixed
+// with the global share): a point that either motion explains, such as one near a spinning
+// box's axis, goes with the surface it lies on.
 void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
-              std::vector<FittedMotion>* motions) {
-  // -2 log of each motion's prior (its share of the points) and of its noise density's
-  // normaliser (3 ln scale^2), as in a Gaussian mixture.
-  std::vector<double> offset;
+              std::span<const std::vector<int>> neighbours, std::vector<FittedMotion>* motions) {
+  std::vector<double> share;
   double assigned = 0;
   for (const FittedMotion& m : *motions) assigned += double(m.members.size());
   for (const FittedMotion& m : *motions) {
-    const double share = std::max(1.0, double(m.members.size())) / std::max(1.0, assigned);
-    offset.push_back(6 * std::log(m.scale) - 2 * std::log(share));
+    share.push_back(std::max(1.0, double(m.members.size())) / std::max(1.0, assigned));
+  }
+  const std::vector<double> gated_r2 = GatedResiduals(c, o, *motions);
+  std::vector<int> labels =
+      MostProbable(c.size(), gated_r2, *motions, [&](int, size_t k) { return share[k]; });
+  const bool spatial = o.spatial_neighbours > 0 && neighbours.size() == c.size();
+  for (int sweep = 0; spatial && sweep < o.spatial_sweeps; ++sweep) {
+    std::vector<double> held(motions->size());
+    int counted_for = -1;
+    double counted = 0;
+    auto local = [&](int i, size_t k) {
+      if (counted_for != i) {  // the neighbours' labels, once per point
+        std::fill(held.begin(), held.end(), 0.0);
+        counted = 0;
+        const std::vector<int>& near = neighbours[i];
+        for (size_t q = 0; q < near.size() && int(q) < o.spatial_neighbours; ++q, ++counted) {
+          if (labels[near[q]] >= 0) held[labels[near[q]]] += 1;
+        }
+        counted_for = i;
+      }
+      const double w = o.spatial_prior_weight;
+      return (held[k] + w * share[k]) / (counted + w);
+    };
+    labels = MostProbable(c.size(), gated_r2, *motions, local);
   }
   for (FittedMotion& m : *motions) m.members.clear();
   for (int i = 0; i < int(c.size()); ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    FittedMotion* owner = nullptr;
-    for (size_t k = 0; k < motions->size(); ++k) {
-      FittedMotion& m = (*motions)[k];
-      const double r2 = NormalisedResidual2(c[i], m.to_from_from);
-      if (r2 > Gate(o, m)) continue;
-      const double cost = r2 / (m.scale * m.scale) + offset[k];
-      if (cost < best) best = cost, owner = &m;
-    }
-    if (owner) owner->members.push_back(i);
+    if (labels[i] >= 0) (*motions)[labels[i]].members.push_back(i);
   }
   std::vector<FittedMotion> kept;
   for (FittedMotion& m : *motions) {
@@ -195,6 +273,10 @@ std::string ModelSelectionOptions::Check() const {
   if (reassign_rounds < 1) return "reassign_rounds must be >= 1";
   if (!(max_relative_scale >= 1)) return "max_relative_scale must be >= 1";
   if (!(min_separation_sigmas >= 0)) return "min_separation_sigmas must be >= 0";
+  if (spatial_neighbours < 0 || spatial_sweeps < 0) {
+    return "spatial_neighbours and spatial_sweeps must be >= 0";
+  }
+  if (!(spatial_prior_weight > 0)) return "spatial_prior_weight must be > 0";
   if (!(min_scale > 0 && min_gate_scale > 0)) return "min_scale and min_gate_scale must be > 0";
   return "";
 }
@@ -236,7 +318,8 @@ std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::
 
 Segmentation SelectModels(std::span<const Correspondence> c,
                           const std::vector<std::vector<int>>& clusters,
-                          const ModelSelectionOptions& o) {
+                          const ModelSelectionOptions& o,
+                          std::span<const std::vector<int>> neighbours) {
   if (std::string e = o.Check(); !e.empty()) {
     throw std::invalid_argument("model selection options: " + e);
   }
@@ -248,12 +331,27 @@ Segmentation SelectModels(std::span<const Correspondence> c,
   }
   DropWide(o, &motions);
   MergeAlike(c, o, &motions);
-  for (int round = 0; round < o.reassign_rounds; ++round) {
-    Reassign(c, o, &motions);
+  // Points the motions held after the last reassignment that no merge followed.
+  std::optional<std::vector<std::vector<int>>> unmerged;
+  bool settled = false;
+  for (int round = 0; round < o.reassign_rounds && !settled; ++round) {
+    Reassign(c, o, neighbours, &motions);
+    std::vector<std::vector<int>> members;
+    for (const FittedMotion& m : motions) members.push_back(m.members);
+    // The same owners as then: the refits give the same motions, so every further pass
+    // (merges included) would change nothing.
+    settled = unmerged && members == *unmerged;
+    if (settled) break;
+    const size_t before = motions.size();
     MergeAlike(c, o, &motions);
+    if (motions.size() == before) {
+      unmerged = std::move(members);
+    } else {
+      unmerged.reset();
+    }
   }
   // A merge trims its union at the merged scale; the last pass gives every point its owner.
-  Reassign(c, o, &motions);
+  if (!settled) Reassign(c, o, neighbours, &motions);
   std::sort(motions.begin(), motions.end(), [](const FittedMotion& a, const FittedMotion& b) {
     if (a.members.size() != b.members.size()) return a.members.size() > b.members.size();
     return a.members.front() < b.members.front();

@@ -4,7 +4,7 @@
 // merged when one motion explains both parts about as well (a BIC test on the truncated
 // residuals, in units of the parts' own noise); clusters too small to be a body become
 // outliers; every point then goes to the motion that explains it best, within that motion's
-// own scale.
+// own scale, with a prior from the motions its nearest points belong to.
 #pragma once
 
 #include <optional>
@@ -31,6 +31,12 @@ struct ModelSelectionOptions {
                                      // fit (least median of squares) [count]
   double start_min_gain = 2;         // ... and replace it only when they divide its median
                                      // squared residual by at least this [ratio]
+  int spatial_neighbours = 8;        // a point's prior for each motion is the share of its
+                                     // this many nearest points (first key frame) that the
+                                     // motion holds; 0: the motion's share of all points [count]
+  double spatial_prior_weight = 1;   // ... mixed with the global share at this weight, as
+                                     // pseudo-counts [points]
+  int spatial_sweeps = 2;            // reassignments with the neighbours' labels [sweeps]
   double min_scale = 0.25;           // noise scales are at least this: the stated sigmas may be
                                      // too large (a real camera), but a handful of points can
                                      // fit too well by chance [sigma units]
@@ -64,10 +70,15 @@ Pose3 LeastMedianStart(std::span<const Correspondence> c, std::span<const int> m
 std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::vector<int> members,
                                         const ModelSelectionOptions& options);
 
-// Clusters (point indices, disjoint) to a segmentation of all `c`. Motions are ordered by
-// their number of points, most first; ties by their lowest point index.
+// Clusters (point indices; they may overlap, as when motions of an earlier round are offered
+// again beside new clusters) to a segmentation of all `c`. Motions are ordered by
+// their number of points, most first; ties by their lowest point index. `neighbours` holds
+// each point's nearest points in the first key frame, nearest first (NearestNeighbours), for
+// the spatial prior of the reassignment; without them every point's prior is its motion's
+// share of all points.
 Segmentation SelectModels(std::span<const Correspondence> c,
                           const std::vector<std::vector<int>>& clusters,
-                          const ModelSelectionOptions& options);
+                          const ModelSelectionOptions& options,
+                          std::span<const std::vector<int>> neighbours = {});
 
 }  // namespace mmvo

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "mmvo/segmentation/hypotheses.h"
 #include "mmvo/segmentation/synthetic_correspondences.h"
 
 namespace mmvo {
@@ -125,6 +129,73 @@ TEST(SelectModels, AClusterOfOutliersIsNoMotion) {
   ASSERT_GE(n - 210, 8);
   const Segmentation s = SelectModels(c.correspondences, clusters, {});
   EXPECT_EQ(s.motions.size(), 2u) << "the outliers' fit needs a far wider noise scale";
+}
+
+// A wall of 300 points 5 m ahead that stays put, and a box of 75 points 3 m ahead (a 5 x 5
+// grid across the floor plane at 3 heights) turning `turn_rad` about its vertical axis, with
+// noise of the stated 1 cm drawn from raw mt19937 words (Box-Muller), the box last.
+std::vector<Correspondence> WallAndSpinningBox(double turn_rad, const Vec3& box_shift) {
+  std::mt19937 words(7);
+  auto gaussian = [&] {
+    const double u = (double(words()) + 1) / 4294967297.0, v = double(words()) / 4294967296.0;
+    return std::sqrt(-2 * std::log(u)) * std::cos(2 * M_PI * v);
+  };
+  auto noisy = [&](const Vec3& p) -> Vec3 {  // a Vec3, not an Eigen expression of temporaries
+    const double x = gaussian(), y = gaussian(), z = gaussian();
+    return p + 0.01 * Vec3(x, y, z);
+  };
+  std::vector<Correspondence> c;
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p(-2 + 4 * (i % 20) / 19.0, -1 + 2 * (i / 20) / 14.0, 5);
+    c.push_back({p, noisy(p), 0.01});
+  }
+  const Vec3 centre(0.5, 0, 3);
+  const Pose3 spin = Eigen::Translation3d(centre + box_shift) *
+                     Eigen::AngleAxisd(turn_rad, Vec3::UnitY()) * Eigen::Translation3d(-centre);
+  for (int level = 0; level < 3; ++level) {
+    for (int k = 0; k < 25; ++k) {
+      const Vec3 p = centre + Vec3(0.1 * (k % 5 - 2), 0.3 * (level - 1), 0.1 * (k / 5 - 2));
+      c.push_back({p, noisy(spin * p), 0.01});
+    }
+  }
+  return c;
+}
+
+TEST(SelectModels, PointsThatBothMotionsExplainGoWithTheirNeighbours) {
+  // 20 degrees: the box's outer points move 5-7 sigma, the 12 at 0.1 m from its axis about
+  // 3.5 sigma and the 3 on the axis not at all, so that both motions explain those alike.
+  const auto c = WallAndSpinningBox(20 * M_PI / 180, Vec3::Zero());
+  const std::vector<std::vector<int>> truth{Range(0, 300), Range(300, 375)};
+  auto box_points_lost = [&](const Segmentation& s) {
+    EXPECT_EQ(s.motions.size(), 2u);
+    int lost = 0;
+    for (int i = 300; i < 375; ++i) lost += s.labels[i] != s.labels[300];  // a corner
+    return lost;
+  };
+  ModelSelectionOptions global;
+  global.spatial_neighbours = 0;
+  const int lost_without = box_points_lost(SelectModels(c, truth, global));
+  const ModelSelectionOptions spatial;
+  const int lost_with = box_points_lost(SelectModels(c, truth, spatial, NearestNeighbours(c, 8)));
+  EXPECT_GE(lost_without, 3) << "the points on the axis go to the larger body";
+  EXPECT_EQ(lost_with, 0) << "with the spatial prior the box keeps them";
+  EXPECT_EQ(box_points_lost(SelectModels(c, truth, spatial)), lost_without)
+      << "without neighbours the spatial prior is off";
+}
+
+TEST(SelectModels, AMotionOfferedBesideAClusterThatSwallowedItIsKept) {
+  const auto c = WallAndSpinningBox(0, Vec3(0.1, 0, 0));  // the box slides 10 sigma
+  const auto neighbours = NearestNeighbours(c, 8);
+  const Segmentation swallowed = SelectModels(c, {Range(0, 375)}, {}, neighbours);
+  ASSERT_EQ(swallowed.motions.size(), 1u) << "one cluster, one motion";
+  // The same cluster, and the box's points offered again (as a guided round does with the
+  // motions of the round before): overlapping clusters.
+  const Segmentation s = SelectModels(c, {Range(0, 375), Range(300, 375)}, {}, neighbours);
+  ASSERT_EQ(s.motions.size(), 2u);
+  const Vec3 centre(0.5, 0, 3);
+  EXPECT_LT((s.motions[1] * centre - (centre + Vec3(0.1, 0, 0))).norm(), 0.005)
+      << "the box's centre where it went";
+  for (int i = 0; i < 375; ++i) ASSERT_EQ(s.labels[i], i < 300 ? 0 : 1) << "point " << i;
 }
 
 TEST(SelectModels, NoClustersOrTooSmallOnesGiveAllOutliers) {

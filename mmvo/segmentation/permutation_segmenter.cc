@@ -1,6 +1,7 @@
 #include "mmvo/segmentation/permutation_segmenter.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <tuple>
@@ -15,6 +16,9 @@ std::string PermutationSegmenterOptions::Check() const {
   if (!(guided_share >= 0 && guided_share <= 1)) return "guided_share in [0, 1] expected";
   if (!(explore_share > 0 && explore_share <= 1)) return "explore_share in (0, 1] expected";
   if (max_rounds < 1) return "max_rounds must be >= 1";
+  if (selection.spatial_neighbours > sampling.neighbours) {
+    return "selection.spatial_neighbours must be <= sampling.neighbours (the neighbours found)";
+  }
   return "";
 }
 
@@ -92,6 +96,38 @@ std::vector<int> PoorlyExplained(std::span<const Correspondence> c, const Segmen
   return seeds;
 }
 
+// Each motion's points, in index order.
+std::vector<std::vector<int>> MembersOfMotions(const Segmentation& s) {
+  std::vector<std::vector<int>> members(s.motions.size());
+  for (int i = 0; i < int(s.labels.size()); ++i) {
+    if (s.labels[i] >= 0) members[s.labels[i]].push_back(i);
+  }
+  return members;
+}
+
+// Whether `cluster` is about the motion whose points are `members` (both sorted): it holds
+// most of them and not many others.
+bool Reproduces(const std::vector<int>& cluster, const std::vector<int>& members) {
+  std::vector<int> shared;
+  std::set_intersection(cluster.begin(), cluster.end(), members.begin(), members.end(),
+                        std::back_inserter(shared));
+  return shared.size() >= 0.8 * double(members.size()) &&
+         cluster.size() <= 1.25 * double(members.size());
+}
+
+// Adds to `clusters` the points of each motion of `previous` that no cluster reproduces.
+void OfferLostMotions(const Segmentation& previous, std::vector<std::vector<int>>* clusters) {
+  std::vector<std::vector<int>> sorted = *clusters;  // the clusters' own order is kept
+  for (auto& cluster : sorted) std::sort(cluster.begin(), cluster.end());
+  for (std::vector<int>& members : MembersOfMotions(previous)) {
+    bool reproduced = false;
+    for (size_t k = 0; k < sorted.size() && !reproduced; ++k) {
+      reproduced = Reproduces(sorted[k], members);
+    }
+    if (!reproduced) clusters->push_back(std::move(members));
+  }
+}
+
 }  // namespace
 
 std::vector<Pose3> PermutationSegmenter::Hypotheses(std::span<const Correspondence> c,
@@ -114,11 +150,7 @@ std::vector<Pose3> PermutationSegmenter::Hypotheses(std::span<const Corresponden
     const int found = int(previous->motions.size());
     hypotheses = previous->motions;
     const int per_motion = int(options_.guided_share * options_.hypotheses) / found;
-    for (int m = 0; m < found; ++m) {
-      std::vector<int> members;
-      for (int i = 0; i < int(c.size()); ++i) {
-        if (previous->labels[i] == m) members.push_back(i);
-      }
+    for (const std::vector<int>& members : MembersOfMotions(*previous)) {
       draw(members, members, per_motion);
     }
     global = options_.hypotheses - per_motion * found;
@@ -139,9 +171,12 @@ Segmentation PermutationSegmenter::SegmentCanonical(std::span<const Corresponden
     if (hypotheses.empty()) break;
     const auto preferences =
         TopRankedHypotheses(NormalisedResiduals(c, hypotheses), options_.clustering.top_k);
-    const auto clusters =
-        ClusterPreferences(preferences, int(hypotheses.size()), options_.clustering);
-    Segmentation next = SelectModels(c, clusters, options_.selection);
+    auto clusters = ClusterPreferences(preferences, int(hypotheses.size()), options_.clustering);
+    // The motions found so far that this round's clustering did not reproduce compete again
+    // as clusters of their own: a small body merged into a larger cluster is kept unless
+    // model selection finds it indistinguishable.
+    if (round > 0) OfferLostMotions(result, &clusters);
+    Segmentation next = SelectModels(c, clusters, options_.selection, sampler.neighbours());
     const bool stable = round > 0 && SamePartition(next.labels, result.labels);
     result = std::move(next);
     if (stable) break;

@@ -90,6 +90,15 @@ TEST(PermutationSegmenter, OptionsAreChecked) {
   o = {};
   o.clustering.link_similarity = 0.9;  // above the core similarity
   EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
+  o = {};
+  o.selection.spatial_neighbours = o.sampling.neighbours + 1;  // more than the sampler finds
+  EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
+  o = {};
+  o.selection.spatial_prior_weight = 0;
+  EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
+  o = {};
+  o.selection.spatial_neighbours = 0;  // the spatial prior off
+  EXPECT_NO_THROW(PermutationSegmenter{o});
 }
 
 TEST(JLinkage, NoiseFreeMotionsAreRecoveredExactly) {
