@@ -78,7 +78,7 @@ TEST(NormalisedResiduals, MatchesTheDoublePrecisionResidual) {
 
 TEST(NearestNeighbours, AreTheClosestOtherPointsNearestFirst) {
   std::vector<Correspondence> c;
-  for (double x : {0.0, 1.0, 3.0, 6.0}) c.push_back({Vec3(x, 0, 2), Vec3(x, 0, 2), 0.01});
+  for (double x : {0.0, 1.0, 3.0, 7.0}) c.push_back({Vec3(x, 0, 2), Vec3(x, 0, 2), 0.01});
   const auto two = NearestNeighbours(c, 2);
   ASSERT_EQ(two.size(), 4u);
   EXPECT_EQ(two[0], (std::vector<int>{1, 2}));

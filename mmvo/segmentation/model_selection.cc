@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "mmvo/segmentation/hypotheses.h"
 
@@ -72,6 +74,25 @@ double Separation(std::span<const Correspondence> c, const FittedMotion& a, cons
   return r.empty() ? 0 : r[r.size() / 2];
 }
 
+// Truncated cost of the points of two parts, each under its own motion. A point may be in
+// both (a motion carried over from an earlier round overlaps the new clusters): it counts
+// once, at its better motion.
+double SeparateCost(std::span<const Correspondence> c, const FittedMotion& a, const FittedMotion& b,
+                    double gate) {
+  std::vector<std::pair<int, double>> costs;  // (point, cost), from both parts
+  for (const FittedMotion* part : {&a, &b}) {
+    for (int i : part->members) {
+      costs.emplace_back(i, std::min(NormalisedResidual2(c[i], part->to_from_from), gate));
+    }
+  }
+  std::sort(costs.begin(), costs.end());  // a shared point's better cost first
+  double sum = 0;
+  for (size_t k = 0; k < costs.size(); ++k) {
+    if (k == 0 || costs[k].first != costs[k - 1].first) sum += costs[k].second;
+  }
+  return sum;
+}
+
 double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions& o,
                  const FittedMotion& a, const FittedMotion& b) {
   // Motions closer than the stated noise are one body whatever the fit says: nearby points
@@ -84,18 +105,9 @@ double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions&
   const double na = double(a.members.size()), nb = double(b.members.size());
   const double scale = (na * a.scale + nb * b.scale) / (na + nb);
   const double variance = scale * scale, gate = o.inlier_chi2 * variance;
-  // A point may be in both parts (a motion carried over from an earlier round overlaps the
-  // new clusters): it counts once, at its better motion.
-  std::vector<double> cost(c.size(), std::numeric_limits<double>::infinity());
-  for (const FittedMotion* part : {&a, &b}) {
-    for (int i : part->members) {
-      cost[i] = std::min(cost[i], std::min(NormalisedResidual2(c[i], part->to_from_from), gate));
-    }
-  }
-  double separate = 0;
-  for (int i : both) separate += cost[i];
+  const double separate = SeparateCost(c, a, b, gate);
   const double rise = (TruncatedCost(c, both, joint, gate) - separate) / variance;
-  return rise / (6.0 * std::log(na + nb));
+  return rise / (6.0 * std::log(double(both.size())));
 }
 
 // Merges the pair of motions that are most alike while the best pair is indistinguishable.
@@ -162,24 +174,46 @@ std::vector<double> GatedResiduals(std::span<const Correspondence> c,
 
 // Each point's most probable motion among those whose gate admits it (kOutlier if none): a
 // Gaussian mixture, the residual at the motion's own scale plus its density's normaliser
-// (3 ln scale^2) plus -2 log of the motion's prior at that point, `prior(i, k)`.
-template <class Prior>
-std::vector<int> MostProbable(size_t n, std::span<const double> gated_r2,
-                              const std::vector<FittedMotion>& motions, const Prior& prior) {
+// (3 ln scale^2) plus -2 log of the motion's prior at that point. `gated_r2` and `prior` are
+// point by motion, row-major.
+std::vector<int> MostProbable(std::span<const double> gated_r2, std::span<const double> prior,
+                              const std::vector<FittedMotion>& motions, size_t points) {
   const size_t count = motions.size();
-  std::vector<int> labels(n, Segmentation::kOutlier);
-  for (size_t i = 0; i < n; ++i) {
+  std::vector<int> labels(points, Segmentation::kOutlier);
+  for (size_t i = 0; i < points; ++i) {
     double best = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < count; ++k) {
       const double r2 = gated_r2[i * count + k];
       if (r2 == std::numeric_limits<double>::infinity()) continue;
       const double scale = motions[k].scale;
       const double cost =
-          r2 / (scale * scale) + 6 * std::log(scale) - 2 * std::log(prior(int(i), k));
+          r2 / (scale * scale) + 6 * std::log(scale) - 2 * std::log(prior[i * count + k]);
       if (cost < best) best = cost, labels[i] = int(k);
     }
   }
   return labels;
+}
+
+// Each point's prior for each motion (point by motion): the share of its first
+// `spatial_neighbours` neighbours that `labels` gives the motion, mixed with the motion's
+// global `share` at `spatial_prior_weight` pseudo-points. Neighbours that are outliers count
+// for no motion.
+std::vector<double> SpatialPriors(const ModelSelectionOptions& o, std::span<const int> labels,
+                                  std::span<const std::vector<int>> neighbours,
+                                  std::span<const double> share) {
+  const size_t count = share.size();
+  const double w = o.spatial_prior_weight;
+  std::vector<double> prior(labels.size() * count);
+  for (size_t i = 0; i < labels.size(); ++i) {
+    const size_t counted = std::min(neighbours[i].size(), size_t(o.spatial_neighbours));
+    std::span<double> row(prior.data() + i * count, count);
+    for (size_t k = 0; k < count; ++k) row[k] = w * share[k];
+    for (size_t q = 0; q < counted; ++q) {
+      if (const int label = labels[neighbours[i][q]]; label >= 0) row[label] += 1;
+    }
+    for (double& p : row) p /= double(counted) + w;
+  }
+  return prior;
 }
 
 // Every point to its most probable motion, then motions refitted on their points and the
@@ -197,27 +231,14 @@ void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
     share.push_back(std::max(1.0, double(m.members.size())) / std::max(1.0, assigned));
   }
   const std::vector<double> gated_r2 = GatedResiduals(c, o, *motions);
-  std::vector<int> labels =
-      MostProbable(c.size(), gated_r2, *motions, [&](int, size_t k) { return share[k]; });
-  const bool spatial = o.spatial_neighbours > 0 && neighbours.size() == c.size();
+  std::vector<double> prior;
+  for (size_t i = 0; i < c.size(); ++i) prior.insert(prior.end(), share.begin(), share.end());
+  std::vector<int> labels = MostProbable(gated_r2, prior, *motions, c.size());
+  const bool spatial = o.spatial_neighbours > 0 && !neighbours.empty();
   for (int sweep = 0; spatial && sweep < o.spatial_sweeps; ++sweep) {
-    std::vector<double> held(motions->size());
-    int counted_for = -1;
-    double counted = 0;
-    auto local = [&](int i, size_t k) {
-      if (counted_for != i) {  // the neighbours' labels, once per point
-        std::fill(held.begin(), held.end(), 0.0);
-        counted = 0;
-        const std::vector<int>& near = neighbours[i];
-        for (size_t q = 0; q < near.size() && int(q) < o.spatial_neighbours; ++q, ++counted) {
-          if (labels[near[q]] >= 0) held[labels[near[q]]] += 1;
-        }
-        counted_for = i;
-      }
-      const double w = o.spatial_prior_weight;
-      return (held[k] + w * share[k]) / (counted + w);
-    };
-    labels = MostProbable(c.size(), gated_r2, *motions, local);
+    // Synchronous: every point reads the labels of the sweep before.
+    prior = SpatialPriors(o, labels, neighbours, share);
+    labels = MostProbable(gated_r2, prior, *motions, c.size());
   }
   for (FittedMotion& m : *motions) m.members.clear();
   for (int i = 0; i < int(c.size()); ++i) {
@@ -232,6 +253,24 @@ void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
   }
   *motions = std::move(kept);
   DropWide(o, motions);
+}
+
+// Throws std::invalid_argument unless `neighbours` is empty or holds, for each of `points`
+// points, indices of other points.
+void CheckNeighbours(std::span<const std::vector<int>> neighbours, size_t points) {
+  if (neighbours.empty()) return;
+  if (neighbours.size() != points) {
+    throw std::invalid_argument("model selection: " + std::to_string(neighbours.size()) +
+                                " neighbour lists for " + std::to_string(points) + " points");
+  }
+  for (size_t i = 0; i < points; ++i) {
+    for (int j : neighbours[i]) {
+      if (j < 0 || size_t(j) >= points || size_t(j) == i) {
+        throw std::invalid_argument("model selection: point " + std::to_string(i) +
+                                    " has neighbour " + std::to_string(j) + ", not another point");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -273,9 +312,8 @@ std::string ModelSelectionOptions::Check() const {
   if (reassign_rounds < 1) return "reassign_rounds must be >= 1";
   if (!(max_relative_scale >= 1)) return "max_relative_scale must be >= 1";
   if (!(min_separation_sigmas >= 0)) return "min_separation_sigmas must be >= 0";
-  if (spatial_neighbours < 0 || spatial_sweeps < 0) {
-    return "spatial_neighbours and spatial_sweeps must be >= 0";
-  }
+  if (spatial_neighbours < 0) return "spatial_neighbours must be >= 0";
+  if (spatial_sweeps < 0) return "spatial_sweeps must be >= 0";
   if (!(spatial_prior_weight > 0)) return "spatial_prior_weight must be > 0";
   if (!(min_scale > 0 && min_gate_scale > 0)) return "min_scale and min_gate_scale must be > 0";
   return "";
@@ -323,6 +361,7 @@ Segmentation SelectModels(std::span<const Correspondence> c,
   if (std::string e = o.Check(); !e.empty()) {
     throw std::invalid_argument("model selection options: " + e);
   }
+  CheckNeighbours(neighbours, c.size());
   std::vector<FittedMotion> motions;
   for (const std::vector<int>& cluster : clusters) {
     if (int(cluster.size()) < o.min_points) continue;
@@ -334,7 +373,7 @@ Segmentation SelectModels(std::span<const Correspondence> c,
   // Points the motions held after the last reassignment that no merge followed.
   std::optional<std::vector<std::vector<int>>> unmerged;
   bool settled = false;
-  for (int round = 0; round < o.reassign_rounds && !settled; ++round) {
+  for (int round = 0; round < o.reassign_rounds; ++round) {
     Reassign(c, o, neighbours, &motions);
     std::vector<std::vector<int>> members;
     for (const FittedMotion& m : motions) members.push_back(m.members);

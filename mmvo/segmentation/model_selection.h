@@ -36,7 +36,9 @@ struct ModelSelectionOptions {
                                      // motion holds; 0: the motion's share of all points [count]
   double spatial_prior_weight = 1;   // ... mixed with the global share at this weight, as
                                      // pseudo-counts [points]
-  int spatial_sweeps = 2;            // reassignments with the neighbours' labels [sweeps]
+  int spatial_sweeps = 2;            // reassignments with the neighbours' labels, each from
+                                     // the labels of the one before (synchronous); 0: the
+                                     // global share alone [sweeps]
   double min_scale = 0.25;           // noise scales are at least this: the stated sigmas may be
                                      // too large (a real camera), but a handful of points can
                                      // fit too well by chance [sigma units]
@@ -75,7 +77,8 @@ std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::
 // their number of points, most first; ties by their lowest point index. `neighbours` holds
 // each point's nearest points in the first key frame, nearest first (NearestNeighbours), for
 // the spatial prior of the reassignment; without them every point's prior is its motion's
-// share of all points.
+// share of all points. Throws std::invalid_argument for invalid options or neighbour lists
+// (a count other than the points', an index that is not another point).
 Segmentation SelectModels(std::span<const Correspondence> c,
                           const std::vector<std::vector<int>>& clusters,
                           const ModelSelectionOptions& options,

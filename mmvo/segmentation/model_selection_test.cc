@@ -131,10 +131,11 @@ TEST(SelectModels, AClusterOfOutliersIsNoMotion) {
   EXPECT_EQ(s.motions.size(), 2u) << "the outliers' fit needs a far wider noise scale";
 }
 
-// A wall of 300 points 5 m ahead that stays put, and a box of 75 points 3 m ahead (a 5 x 5
-// grid across the floor plane at 3 heights) turning `turn_rad` about its vertical axis, with
-// noise of the stated 1 cm drawn from raw mt19937 words (Box-Muller), the box last.
-std::vector<Correspondence> WallAndSpinningBox(double turn_rad, const Vec3& box_shift) {
+// A wall of 15 x `wall_columns` points 5 m ahead that stays put, and a box of 75 points 3 m ahead
+// (a 5 x 5 grid across the floor plane at 3 heights) turning `turn_rad` about its vertical axis,
+// with noise of the stated 1 cm drawn from raw mt19937 words (Box-Muller), the box last.
+std::vector<Correspondence> WallAndSpinningBox(double turn_rad, const Vec3& box_shift,
+                                               int wall_columns = 20) {
   std::mt19937 words(7);
   auto gaussian = [&] {
     const double u = (double(words()) + 1) / 4294967297.0, v = double(words()) / 4294967296.0;
@@ -145,8 +146,9 @@ std::vector<Correspondence> WallAndSpinningBox(double turn_rad, const Vec3& box_
     return p + 0.01 * Vec3(x, y, z);
   };
   std::vector<Correspondence> c;
-  for (int i = 0; i < 300; ++i) {
-    const Vec3 p(-2 + 4 * (i % 20) / 19.0, -1 + 2 * (i / 20) / 14.0, 5);
+  for (int i = 0; i < 15 * wall_columns; ++i) {
+    const Vec3 p(-2 + 4 * (i % wall_columns) / (wall_columns - 1.0),
+                 -1 + 2 * (i / wall_columns) / 14.0, 5);
     c.push_back({p, noisy(p), 0.01});
   }
   const Vec3 centre(0.5, 0, 3);
@@ -184,18 +186,36 @@ TEST(SelectModels, PointsThatBothMotionsExplainGoWithTheirNeighbours) {
 }
 
 TEST(SelectModels, AMotionOfferedBesideAClusterThatSwallowedItIsKept) {
-  const auto c = WallAndSpinningBox(0, Vec3(0.1, 0, 0));  // the box slides 10 sigma
+  // The box slides 3.5 sigma beside a wall of 1200 points: the wall's gate admits most of the
+  // box's points, so a cluster of all points keeps them, and the box's own cluster overlaps it.
+  const auto c = WallAndSpinningBox(0, Vec3(0.035, 0, 0), 80);
+  const int wall = 1200, n = int(c.size());
   const auto neighbours = NearestNeighbours(c, 8);
-  const Segmentation swallowed = SelectModels(c, {Range(0, 375)}, {}, neighbours);
+  const Segmentation swallowed = SelectModels(c, {Range(0, n)}, {}, neighbours);
   ASSERT_EQ(swallowed.motions.size(), 1u) << "one cluster, one motion";
   // The same cluster, and the box's points offered again (as a guided round does with the
-  // motions of the round before): overlapping clusters.
-  const Segmentation s = SelectModels(c, {Range(0, 375), Range(300, 375)}, {}, neighbours);
+  // motions of the round before). Counted twice, the box's points would make the two parts
+  // look costlier than one motion for all, and the box would merge away.
+  const Segmentation s = SelectModels(c, {Range(0, n), Range(wall, n)}, {}, neighbours);
   ASSERT_EQ(s.motions.size(), 2u);
   const Vec3 centre(0.5, 0, 3);
-  EXPECT_LT((s.motions[1] * centre - (centre + Vec3(0.1, 0, 0))).norm(), 0.005)
+  EXPECT_LT((s.motions[1] * centre - (centre + Vec3(0.035, 0, 0))).norm(), 0.005)
       << "the box's centre where it went";
-  for (int i = 0; i < 375; ++i) ASSERT_EQ(s.labels[i], i < 300 ? 0 : 1) << "point " << i;
+  int wrong = 0;
+  for (int i = 0; i < n; ++i) wrong += s.labels[i] != (i < wall ? 0 : 1);
+  EXPECT_LE(wrong, 3) << "of " << n << " points";
+}
+
+TEST(SelectModels, NeighbourListsAreChecked) {
+  const auto c = WallAndSpinningBox(0, Vec3::Zero());
+  auto neighbours = NearestNeighbours(c, 8);
+  neighbours.pop_back();
+  EXPECT_THROW(SelectModels(c, {Range(0, 375)}, {}, neighbours), std::invalid_argument);
+  neighbours = NearestNeighbours(c, 8);
+  neighbours[5][0] = 375;
+  EXPECT_THROW(SelectModels(c, {Range(0, 375)}, {}, neighbours), std::invalid_argument);
+  neighbours[5][0] = 5;  // itself
+  EXPECT_THROW(SelectModels(c, {Range(0, 375)}, {}, neighbours), std::invalid_argument);
 }
 
 TEST(SelectModels, NoClustersOrTooSmallOnesGiveAllOutliers) {

@@ -1,7 +1,7 @@
 #include "mmvo/segmentation/permutation_segmenter.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <tuple>
@@ -16,6 +16,8 @@ std::string PermutationSegmenterOptions::Check() const {
   if (!(guided_share >= 0 && guided_share <= 1)) return "guided_share in [0, 1] expected";
   if (!(explore_share > 0 && explore_share <= 1)) return "explore_share in (0, 1] expected";
   if (max_rounds < 1) return "max_rounds must be >= 1";
+  if (!(lost.min_share > 0 && lost.min_share <= 1)) return "lost.min_share in (0, 1] expected";
+  if (!(lost.max_growth >= 1)) return "lost.max_growth must be >= 1";
   if (selection.spatial_neighbours > sampling.neighbours) {
     return "selection.spatial_neighbours must be <= sampling.neighbours (the neighbours found)";
   }
@@ -105,30 +107,27 @@ std::vector<std::vector<int>> MembersOfMotions(const Segmentation& s) {
   return members;
 }
 
-// Whether `cluster` is about the motion whose points are `members` (both sorted): it holds
-// most of them and not many others.
-bool Reproduces(const std::vector<int>& cluster, const std::vector<int>& members) {
-  std::vector<int> shared;
-  std::set_intersection(cluster.begin(), cluster.end(), members.begin(), members.end(),
-                        std::back_inserter(shared));
-  return shared.size() >= 0.8 * double(members.size()) &&
-         cluster.size() <= 1.25 * double(members.size());
-}
+}  // namespace
 
-// Adds to `clusters` the points of each motion of `previous` that no cluster reproduces.
-void OfferLostMotions(const Segmentation& previous, std::vector<std::vector<int>>* clusters) {
+void OfferLostMotions(const Segmentation& previous, const LostMotionOptions& o,
+                      std::vector<std::vector<int>>* clusters) {
   std::vector<std::vector<int>> sorted = *clusters;  // the clusters' own order is kept
   for (auto& cluster : sorted) std::sort(cluster.begin(), cluster.end());
+  // A cluster reproduces a motion when it holds most of its points and not many others.
+  auto reproduces = [&](const std::vector<int>& cluster, const std::vector<int>& members) {
+    std::vector<int> shared;
+    std::set_intersection(cluster.begin(), cluster.end(), members.begin(), members.end(),
+                          std::back_inserter(shared));
+    return double(shared.size()) >= o.min_share * double(members.size()) &&
+           double(cluster.size()) <= o.max_growth * double(members.size());
+  };
   for (std::vector<int>& members : MembersOfMotions(previous)) {
-    bool reproduced = false;
-    for (size_t k = 0; k < sorted.size() && !reproduced; ++k) {
-      reproduced = Reproduces(sorted[k], members);
-    }
+    const bool reproduced = std::any_of(sorted.begin(), sorted.end(), [&](const auto& cluster) {
+      return reproduces(cluster, members);
+    });
     if (!reproduced) clusters->push_back(std::move(members));
   }
 }
-
-}  // namespace
 
 std::vector<Pose3> PermutationSegmenter::Hypotheses(std::span<const Correspondence> c,
                                                     const HypothesisSampler& sampler,
@@ -175,7 +174,7 @@ Segmentation PermutationSegmenter::SegmentCanonical(std::span<const Corresponden
     // The motions found so far that this round's clustering did not reproduce compete again
     // as clusters of their own: a small body merged into a larger cluster is kept unless
     // model selection finds it indistinguishable.
-    if (round > 0) OfferLostMotions(result, &clusters);
+    if (round > 0) OfferLostMotions(result, options_.lost, &clusters);
     Segmentation next = SelectModels(c, clusters, options_.selection, sampler.neighbours());
     const bool stable = round > 0 && SamePartition(next.labels, result.labels);
     result = std::move(next);

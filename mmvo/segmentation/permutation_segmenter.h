@@ -21,10 +21,19 @@
 
 namespace mmvo {
 
+// When a guided round offers a motion of the round before again: when no new cluster
+// reproduces it, i.e. holds at least `min_share` of its points and at most `max_growth` times
+// as many points in all.
+struct LostMotionOptions {
+  double min_share = 0.8;    // [0..1] of the motion's points
+  double max_growth = 1.25;  // cluster size over the motion's [ratio]
+};
+
 struct PermutationSegmenterOptions {
   HypothesisSamplingOptions sampling;
   PreferenceClusteringOptions clustering;
   ModelSelectionOptions selection;
+  LostMotionOptions lost;       // motions of the round before offered again
   int hypotheses = 300;         // hypotheses per round [count]
   double guided_share = 0.7;    // share of a guided round's hypotheses drawn inside the
                                 // motions found (the rest over all points) [0..1]
@@ -52,6 +61,12 @@ class PermutationSegmenter : public MotionSegmenter {
 // sigma_ray) and maps its result back, motions renumbered by their first point in the input
 // order: the result then depends neither on the input order nor on its numbering. Checks the
 // input first (CheckCorrespondences).
+// Appends to `clusters` the points of each motion of `previous` that no cluster (of those
+// given) reproduces, as a cluster of its own: a guided round's model selection then weighs
+// again a body that this round's clustering merged into another.
+void OfferLostMotions(const Segmentation& previous, const LostMotionOptions& options,
+                      std::vector<std::vector<int>>* clusters);
+
 Segmentation SegmentInCanonicalOrder(
     std::span<const Correspondence> c,
     const std::function<Segmentation(std::span<const Correspondence>)>& segment);

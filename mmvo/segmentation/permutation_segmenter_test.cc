@@ -99,6 +99,42 @@ TEST(PermutationSegmenter, OptionsAreChecked) {
   o = {};
   o.selection.spatial_neighbours = 0;  // the spatial prior off
   EXPECT_NO_THROW(PermutationSegmenter{o});
+  o = {};
+  o.lost.min_share = 0;
+  EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
+  o = {};
+  o.lost.max_growth = 0.9;
+  EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
+}
+
+TEST(OfferLostMotions, AddsTheMotionsNoClusterReproduces) {
+  Segmentation previous;
+  previous.motions.assign(2, Pose3::Identity());
+  previous.labels.assign(125, Segmentation::kOutlier);
+  for (int i = 0; i < 120; ++i) previous.labels[i] = i < 100 ? 0 : 1;
+  auto range = [](int first, int end) {
+    std::vector<int> r;
+    for (int i = first; i < end; ++i) r.push_back(i);
+    return r;
+  };
+  // One cluster swallowed the box (and the outliers): it reproduces the ground (100 of its
+  // 100 points, 125 in all = 1.25 times) but not the box (125 points for its 20).
+  std::vector<int> swallowed = range(0, 125);
+  std::reverse(swallowed.begin(), swallowed.end());
+  std::vector<std::vector<int>> clusters{swallowed};
+  OfferLostMotions(previous, {}, &clusters);
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_EQ(clusters[0], swallowed) << "the clusters given stay as they were";
+  EXPECT_EQ(clusters[1], range(100, 120)) << "the box, offered again";
+  // Two clusters that are the two motions, one missing 4 box points: nothing to add.
+  clusters = {range(0, 100), range(104, 120)};
+  OfferLostMotions(previous, {}, &clusters);
+  EXPECT_EQ(clusters.size(), 2u);
+  // A cluster holding 3 of 4 of the box (less than 80 %) does not reproduce it.
+  clusters = {range(0, 100), range(105, 120)};
+  OfferLostMotions(previous, {}, &clusters);
+  ASSERT_EQ(clusters.size(), 3u);
+  EXPECT_EQ(clusters[2], range(100, 120));
 }
 
 TEST(JLinkage, NoiseFreeMotionsAreRecoveredExactly) {
