@@ -278,7 +278,8 @@ TEST(Cli, SegmentPrintsALabelPerLineAndTheMotions) {
             std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z + 0.1) + "\n";
   }
   const fs::path file = WriteScenario("cli_segment.txt", text);
-  for (const char* method : {"", " --method sequential_ransac", " --method j_linkage"}) {
+  for (const char* method :
+       {"", " --method sequential_ransac", " --method j_linkage", " --method t_linkage"}) {
     const Result r = RunMmvo("segment " + file.string() + method);
     ASSERT_EQ(r.status, 0) << method << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 13) << method << r.output;

@@ -2,9 +2,9 @@
 // - Synthetic: the permutation-preference method on the benchmark's synthetic cases (3 seeds of
 //   every kind) must meet issue 5's acceptance at realistic stereo noise: mean
 //   misclassification at most 2 %, the right number of motions in at least 95 % of the cases,
-//   and no worse on average than either baseline.
+//   and no worse on average than any baseline (sequential RANSAC, J-Linkage, T-Linkage).
 // - Rendered: key-frame pairs of the first 240 frames of paper sequence V (simulated here):
-//   no worse than either baseline, and a regression bound of 3 % (1.99 % when it was set).
+//   no worse than any baseline, and a regression bound of 3 % (1.99 % when it was set).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -31,12 +31,15 @@ std::map<std::string, MethodScore> ScoreAll(const std::vector<SegmentationCase>&
   return score;
 }
 
-void ExpectNoWorseThanTheBaselines(std::map<std::string, MethodScore>& score) {
-  const MethodScore& p = score["permutation"];
-  for (const char* baseline : {"sequential_ransac", "j_linkage"}) {
-    EXPECT_LE(p.mean_misclassification, score[baseline].mean_misclassification)
+// Every method but the permutation one is a baseline.
+void ExpectNoWorseThanTheBaselines(const std::map<std::string, MethodScore>& score) {
+  const MethodScore& p = score.at("permutation");
+  ASSERT_GE(score.size(), 4u) << "sequential RANSAC, J-Linkage and T-Linkage expected";
+  for (const auto& [baseline, baseline_score] : score) {
+    if (baseline == "permutation") continue;
+    EXPECT_LE(p.mean_misclassification, baseline_score.mean_misclassification)
         << "worse than " << baseline << " by "
-        << p.mean_misclassification - score[baseline].mean_misclassification << " points";
+        << p.mean_misclassification - baseline_score.mean_misclassification << " points";
   }
 }
 

@@ -1,10 +1,10 @@
 #include "mmvo/segmentation/j_linkage.h"
 
-#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <stdexcept>
 
+#include "mmvo/segmentation/linkage.h"
 #include "mmvo/segmentation/permutation_segmenter.h"
 
 namespace mmvo {
@@ -41,62 +41,6 @@ class PreferenceSets {
   std::vector<uint64_t> bits_;
 };
 
-// Agglomerative clustering with each cluster's nearest neighbour cached; O(n^2) per pass of
-// nearest-neighbour repairs, which J-Linkage's cost is known for.
-std::vector<std::vector<int>> Agglomerate(PreferenceSets& sets, int n) {
-  std::vector<std::vector<int>> members(n);
-  std::vector<bool> alive(n, true);
-  std::vector<int> nearest(n, -1);
-  std::vector<float> nearest_distance(n, 1.f);
-  auto repair = [&](int a) {
-    nearest[a] = -1, nearest_distance[a] = 1.f;
-    for (int b = 0; b < n; ++b) {
-      if (b == a || !alive[b]) continue;
-      const float d = sets.Distance(a, b);
-      if (d < nearest_distance[a]) nearest_distance[a] = d, nearest[a] = b;
-    }
-  };
-  for (int i = 0; i < n; ++i) members[i] = {i};
-  for (int i = 0; i < n; ++i) repair(i);
-  while (true) {
-    int a = -1;
-    for (int i = 0; i < n; ++i) {
-      if (alive[i] && nearest[i] >= 0 && (a < 0 || nearest_distance[i] < nearest_distance[a]))
-        a = i;
-    }
-    if (a < 0 || !(nearest_distance[a] < 1.f)) break;
-    const int b = nearest[a];
-    sets.IntersectInto(a, b);
-    members[a].insert(members[a].end(), members[b].begin(), members[b].end());
-    members[b].clear();
-    alive[b] = false;
-    // Only distances to the new a changed. Whoever pointed at a or b keeps a if it is still
-    // as close (no other cluster can be closer), else needs a full search; others may now
-    // prefer a.
-    for (int i = 0; i < n; ++i) {
-      if (!alive[i] || i == a) continue;
-      const float d = sets.Distance(i, a);
-      if (nearest[i] == a || nearest[i] == b) {
-        if (d <= nearest_distance[i]) {
-          nearest_distance[i] = d, nearest[i] = a;
-        } else {
-          repair(i);
-        }
-      } else if (d < nearest_distance[i]) {
-        nearest_distance[i] = d, nearest[i] = a;
-      }
-    }
-    repair(a);
-  }
-  std::vector<std::vector<int>> clusters;
-  for (int i = 0; i < n; ++i) {
-    if (!alive[i]) continue;
-    std::sort(members[i].begin(), members[i].end());
-    clusters.push_back(std::move(members[i]));
-  }
-  return clusters;
-}
-
 }  // namespace
 
 std::string JLinkageOptions::Check() const {
@@ -118,31 +62,11 @@ Segmentation JLinkage::Segment(std::span<const Correspondence> input) const {
 }
 
 Segmentation JLinkage::SegmentCanonical(std::span<const Correspondence> c) const {
-  std::vector<int> everyone(c.size());
-  for (int i = 0; i < int(c.size()); ++i) everyone[i] = i;
-  std::mt19937 generator(options_.seed);
-  const HypothesisSampler sampler(c, options_.sampling);
-  std::vector<Pose3> hypotheses;
-  for (int seed : SpreadSeeds(everyone, options_.hypotheses, generator)) {
-    if (auto motion = sampler.Sample(seed, everyone, generator)) hypotheses.push_back(*motion);
-  }
-  Segmentation s;
-  s.labels.assign(c.size(), Segmentation::kOutlier);
-  if (!hypotheses.empty()) {
-    PreferenceSets sets(NormalisedResiduals(c, hypotheses), options_.chi2_inlier);
-    auto clusters = Agglomerate(sets, int(c.size()));
-    std::stable_sort(clusters.begin(), clusters.end(),
-                     [](const auto& a, const auto& b) { return a.size() > b.size(); });
-    for (const std::vector<int>& cluster : clusters) {
-      Pose3 motion;
-      if (int(cluster.size()) < options_.min_points || !FitRigidMotion(c, cluster, &motion)) {
-        continue;
-      }
-      for (int i : cluster) s.labels[i] = int(s.motions.size());
-      s.motions.push_back(motion);
-    }
-  }
-  return s;
+  const std::vector<Pose3> hypotheses =
+      SampleHypothesesOverAll(c, options_.sampling, options_.hypotheses, options_.seed);
+  if (hypotheses.empty()) return ClustersToMotions(c, {}, options_.min_points);
+  PreferenceSets sets(NormalisedResiduals(c, hypotheses), options_.chi2_inlier);
+  return ClustersToMotions(c, Agglomerate(sets, int(c.size())), options_.min_points);
 }
 
 }  // namespace mmvo

@@ -19,11 +19,12 @@ constexpr double kChi3Median = 1.5382;
 // 90 % quantile of the chi distribution with 3 degrees of freedom (sqrt of 6.251).
 constexpr double kChi3Quantile90 = 2.5002;
 
-// Inlier gate on the normalised residual^2 of a motion: from its tail scale, so that a noise
-// with heavier tails than a Gaussian (pixel quantisation, a still camera) keeps its tails.
+// Reassignment gate on the normalised residual^2 of a motion: from its tail scale, so that a
+// noise with heavier tails than a Gaussian (pixel quantisation, a still camera) keeps its
+// tails, and never tighter than the inlier gate at the stated sigmas.
 double Gate(const ModelSelectionOptions& o, const FittedMotion& m) {
-  const double gate_scale = std::max(m.tail_scale, o.min_gate_scale);
-  return o.inlier_chi2 * gate_scale * gate_scale;
+  return std::max(o.assign_chi2 * m.tail_scale * m.tail_scale,
+                  o.inlier_chi2 * o.min_gate_scale * o.min_gate_scale);
 }
 
 // Sets the median and tail noise scales of `m` from its members.
@@ -173,9 +174,12 @@ std::vector<double> GatedResiduals(std::span<const Correspondence> c,
 }
 
 // Each point's most probable motion among those whose gate admits it (kOutlier if none): a
-// Gaussian mixture, the residual at the motion's own scale plus its density's normaliser
-// (3 ln scale^2) plus -2 log of the motion's prior at that point. `gated_r2` and `prior` are
-// point by motion, row-major.
+// Gaussian mixture, the residual at the motion's tail scale plus its density's normaliser
+// (3 ln scale^2) plus -2 log of the motion's prior at that point. The tail scale, not the
+// median one: stereo residuals are heavy-tailed, and the points a choice hangs on lie in a
+// motion's tail. At its median scale, a tight ground hands its tail points to any wider
+// motion nearby, and a small box refitted on them moves towards the ground. `gated_r2` and
+// `prior` are point by motion, row-major.
 std::vector<int> MostProbable(std::span<const double> gated_r2, std::span<const double> prior,
                               const std::vector<FittedMotion>& motions, size_t points) {
   const size_t count = motions.size();
@@ -185,7 +189,7 @@ std::vector<int> MostProbable(std::span<const double> gated_r2, std::span<const 
     for (size_t k = 0; k < count; ++k) {
       const double r2 = gated_r2[i * count + k];
       if (r2 == std::numeric_limits<double>::infinity()) continue;
-      const double scale = motions[k].scale;
+      const double scale = motions[k].tail_scale;
       const double cost =
           r2 / (scale * scale) + 6 * std::log(scale) - 2 * std::log(prior[i * count + k]);
       if (cost < best) best = cost, labels[i] = int(k);
@@ -308,7 +312,10 @@ std::string ModelSelectionOptions::Check() const {
   if (min_points < 3) return "min_points must be >= 3";
   if (start_triplets < 0) return "start_triplets must be >= 0";
   if (!(start_min_gain >= 1)) return "start_min_gain must be >= 1";
-  if (!(inlier_chi2 > 0)) return "inlier_chi2 must be > 0";
+  if (!(inlier_chi2 > 0 && std::isfinite(inlier_chi2) && assign_chi2 > 0 &&
+        std::isfinite(assign_chi2))) {
+    return "inlier_chi2 and assign_chi2 must be finite and > 0";
+  }
   if (reassign_rounds < 1) return "reassign_rounds must be >= 1";
   if (!(max_relative_scale >= 1)) return "max_relative_scale must be >= 1";
   if (!(min_separation_sigmas >= 0)) return "min_separation_sigmas must be >= 0";

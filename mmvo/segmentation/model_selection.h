@@ -19,13 +19,19 @@ namespace mmvo {
 struct ModelSelectionOptions {
   int min_points = 6;                // smallest body kept as a motion [points]
   double inlier_chi2 = 16.27;        // gate on the residual^2 in units of the model's scale
-                                     // (99.9 % of chi-square with 3 DoF)
+                                     // (99.9 % of chi-square with 3 DoF) in robust fits and
+                                     // merge costs [chi-square]
+  double assign_chi2 = 25.9;         // the reassignment's gate, in units of the motion's tail
+                                     // scale (99.999 %): a motion of 1000 points loses 0.01 of
+                                     // its inliers to it, not 1. Never tighter than inlier_chi2
+                                     // at min_gate_scale [chi-square]
   int reassign_rounds = 2;           // reassign points and refit [rounds]
   double min_separation_sigmas = 2;  // motions that move the smaller one's points less than
                                      // this apart (median, stated sigmas) are merged [sigma]
   double max_relative_scale = 3;     // a motion whose noise scale exceeds the tightest motion's
                                      // by more than this factor is a fit to outliers
-  double min_gate_scale = 1;         // inlier gates use at least this scale [sigma units]
+  double min_gate_scale = 1;         // inlier gates use at least this scale: the stated
+                                     // sigmas bound how tight a gate can be [sigma units]
   int start_triplets = 16;           // exact fits of this many triplets of a cluster compete
                                      // with its least-squares fit as the start of the robust
                                      // fit (least median of squares) [count]
@@ -49,7 +55,7 @@ struct FittedMotion {
   Pose3 to_from_from = Pose3::Identity();
   double scale = 1;          // robust noise scale of its points (median) [sigma units]
   double tail_scale = 1;     // the same from the 90 % quantile, at least `scale`: sets the
-                             // inlier gate [sigma units]
+                             // reassignment's gate and density [sigma units]
   std::vector<int> members;  // the points it explains
 };
 

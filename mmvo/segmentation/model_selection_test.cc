@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -204,6 +205,83 @@ TEST(SelectModels, AMotionOfferedBesideAClusterThatSwallowedItIsKept) {
   int wrong = 0;
   for (int i = 0; i < n; ++i) wrong += s.labels[i] != (i < wall ? 0 : 1);
   EXPECT_LE(wrong, 3) << "of " << n << " points";
+}
+
+// A tight ground with a heavy tail, as stereo residuals have: 175 points 0.1 sigma off and 25
+// (every 8th) 1.5 sigma off towards +x. Beside it, a box of 20 points that slid 2.5 sigma
+// along +x, with noise of 0.6 sigma. The box explains the ground's tail points better (1
+// sigma) than the ground's median scale does (0.25, floored), but the ground's tail scale
+// (0.6) explains them well.
+std::vector<Correspondence> HeavyTailedGroundAndBox() {
+  std::vector<Correspondence> c;
+  const double sigma = 0.01;
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 p(-2 + 4 * (i % 20) / 19.0, -1 + 2 * (i / 20) / 9.0, 4);
+    const double off = i % 8 == 0 ? 1.5 * sigma : (i % 2 ? 0.1 : -0.1) * sigma;
+    c.push_back({p, p + Vec3(off, 0, 0), sigma});
+  }
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 p(0.5 + 0.1 * (k % 5), -0.2 + 0.1 * (k / 5), 3);
+    c.push_back({p, p + Vec3((2.5 + (k % 2 ? 0.6 : -0.6)) * sigma, 0, 0), sigma});
+  }
+  return c;
+}
+
+TEST(SelectModels, AGroundsTailPointsStayWithTheGround) {
+  const auto c = HeavyTailedGroundAndBox();
+  const Segmentation s = SelectModels(c, {Range(0, 200), Range(200, 220)}, {});
+  ASSERT_EQ(s.motions.size(), 2u) << "at the median scale, the box takes the tail points, its "
+                                     "refit moves towards the ground and it merges away";
+  int wrong = 0;
+  for (int i = 0; i < 220; ++i) wrong += s.labels[i] != (i < 200 ? 0 : 1);
+  EXPECT_EQ(wrong, 0) << "at the median scale, the 25 tail points would go to the box";
+  EXPECT_NEAR(s.motions[1].translation().x(), 0.025, 0.002) << "the box's refit, unpulled";
+}
+
+// Pairs of points at one place, moved by +-r sigma along x (so the fit is the identity): 55
+// pairs at r = 1.54 x `unit` (the chi median: scale `unit`), 35 at 2, 10 at 2.5 (the 90 %
+// quantile: tail scale `unit`), then one pair at each of `tail` (in sigmas, not scaled).
+std::vector<Correspondence> PairsMovedApart(double unit, const std::vector<double>& tail) {
+  const double sigma = 0.01;
+  std::vector<double> offsets;
+  for (const auto& [r, pairs] :
+       std::vector<std::pair<double, int>>{{1.54, 55}, {2.0, 35}, {2.5, 10}}) {
+    for (int k = 0; k < pairs; ++k) offsets.push_back(r * unit);
+  }
+  offsets.insert(offsets.end(), tail.begin(), tail.end());
+  std::vector<Correspondence> c;
+  for (size_t k = 0; k < offsets.size(); ++k) {
+    const Vec3 p(-1 + 0.2 * double(k % 10), -1 + 0.2 * double(k / 10), 4 + 0.1 * double(k % 3));
+    for (double sign : {1.0, -1.0}) {
+      c.push_back({p, p + Vec3(sign * offsets[k] * sigma, 0, 0), sigma});
+    }
+  }
+  return c;
+}
+
+TEST(SelectModels, AGaussianTailInlierIsKeptBeyondTheInlierGate) {
+  // Scale 1: 4.6 sigma (r^2 = 21.2) is beyond the 99.9 % gate of 16.27 but within the
+  // 99.999 % one of 25.9; 5.2 sigma (r^2 = 27) is beyond both.
+  const auto c = PairsMovedApart(1, {4.6, 5.2});
+  const int n = int(c.size());
+  const Segmentation s = SelectModels(c, {Range(0, n)}, {});
+  ASSERT_EQ(s.motions.size(), 1u);
+  EXPECT_LT(s.motions[0].translation().norm(), 1e-9);
+  EXPECT_EQ(std::count(s.labels.begin(), s.labels.end(), 0), n - 2)
+      << "all but the pair at 5.2 sigma";
+  EXPECT_EQ(s.labels[n - 4], 0) << "4.6 sigma: a tail inlier";
+  EXPECT_EQ(s.labels[n - 1], Segmentation::kOutlier) << "5.2 sigma";
+}
+
+TEST(SelectModels, TheGateIsNeverTighterThanTheStatedSigmasAllow) {
+  // Scale 0.5: 25.9 x 0.5^2 = 6.5 would drop the pair at 3.5 sigma (r^2 = 12.25), but the
+  // floor of 16.27 at the stated sigmas keeps it; 4.2 sigma (17.6) is beyond the floor.
+  const auto c = PairsMovedApart(0.5, {3.5, 4.2});
+  const int n = int(c.size());
+  const Segmentation s = SelectModels(c, {Range(0, n)}, {});
+  ASSERT_EQ(s.motions.size(), 1u);
+  EXPECT_EQ(s.labels[n - 4], 0) << "3.5 sigma: within the floor";
+  EXPECT_EQ(s.labels[n - 1], Segmentation::kOutlier) << "4.2 sigma";
 }
 
 TEST(SelectModels, NeighbourListsAreChecked) {

@@ -97,6 +97,9 @@ TEST(PermutationSegmenter, OptionsAreChecked) {
   o.selection.spatial_prior_weight = 0;
   EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
   o = {};
+  o.selection.assign_chi2 = 0;
+  EXPECT_THROW(PermutationSegmenter{o}, std::invalid_argument);
+  o = {};
   o.selection.spatial_neighbours = 0;  // the spatial prior off
   EXPECT_NO_THROW(PermutationSegmenter{o});
   o = {};

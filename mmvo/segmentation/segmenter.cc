@@ -6,6 +6,7 @@
 #include "mmvo/segmentation/j_linkage.h"
 #include "mmvo/segmentation/permutation_segmenter.h"
 #include "mmvo/segmentation/sequential_ransac.h"
+#include "mmvo/segmentation/t_linkage.h"
 
 namespace mmvo {
 
@@ -22,13 +23,14 @@ bool SamePartition(std::span<const int> a, std::span<const int> b) {
   return true;
 }
 std::vector<std::string> SegmenterNames() {
-  return {"permutation", "sequential_ransac", "j_linkage"};
+  return {"permutation", "sequential_ransac", "j_linkage", "t_linkage"};
 }
 
 std::unique_ptr<MotionSegmenter> MakeSegmenter(const std::string& name) {
   if (name == "permutation") return std::make_unique<PermutationSegmenter>();
   if (name == "sequential_ransac") return std::make_unique<SequentialRansac>();
   if (name == "j_linkage") return std::make_unique<JLinkage>();
+  if (name == "t_linkage") return std::make_unique<TLinkage>();
   std::string known;
   for (const std::string& n : SegmenterNames()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown segmentation method '" + name + "' (expected one of: " + known + ")");

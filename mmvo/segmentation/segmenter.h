@@ -22,8 +22,9 @@ class MotionSegmenter {
 // Whether two labellings split the points the same way (labels renamed, outliers equal).
 bool SamePartition(std::span<const int> a, std::span<const int> b);
 
-// The methods by name, with default options: permutation (the paper's), sequential_ransac and
-// j_linkage (baselines). Throws InputError naming the known methods for any other name.
+// The methods by name, with default options: permutation (the paper's), sequential_ransac,
+// j_linkage and t_linkage (baselines). Throws InputError naming the known methods for any other
+// name.
 std::unique_ptr<MotionSegmenter> MakeSegmenter(const std::string& name);
 std::vector<std::string> SegmenterNames();
 

@@ -41,7 +41,7 @@ TEST(MakeSegmenter, AnUnknownNameListsTheKnownOnes) {
     MakeSegmenter("spectral");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("permutation, sequential_ransac, j_linkage"),
+    EXPECT_NE(std::string(e.what()).find("permutation, sequential_ransac, j_linkage, t_linkage"),
               std::string::npos)
         << e.what();
   }

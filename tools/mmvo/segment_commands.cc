@@ -25,7 +25,8 @@ CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& f) {
   cmd->add_option("file", f.file, "correspondence file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--method", f.method,
                   "permutation (the paper's permutation-preference multi-model fitting),\n"
-                  "sequential_ransac or j_linkage (baselines); see docs/segmentation.md")
+                  "sequential_ransac, j_linkage or t_linkage (baselines); see\n"
+                  "docs/segmentation.md")
       ->capture_default_str()
       ->check(CLI::IsMember(mmvo::SegmenterNames()));
   return cmd;

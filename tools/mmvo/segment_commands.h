@@ -14,7 +14,7 @@ struct SegmentFlags {
 };
 
 struct BenchSegmentationFlags {
-  std::vector<std::string> methods{"permutation", "sequential_ransac", "j_linkage"};
+  std::vector<std::string> methods{"permutation", "sequential_ransac", "j_linkage", "t_linkage"};
   int seeds = 5;
   double depth_sigma_at_1m = 0.003;
   double lateral_sigma_at_1m = 0.0005;

@@ -1,0 +1,64 @@
+#include "mmvo/segmentation/t_linkage.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mmvo/segmentation/linkage.h"
+#include "mmvo/segmentation/permutation_segmenter.h"
+
+namespace mmvo {
+SoftPreferences::SoftPreferences(const ResidualMatrix& residuals2, double tau)
+    : votes_(residuals2.rows(), residuals2.cols()) {
+  const float cutoff2 = float(25 * tau * tau), decay = float(1 / tau);
+  for (int i = 0; i < int(residuals2.rows()); ++i) {
+    for (int h = 0; h < int(residuals2.cols()); ++h) {
+      const float r2 = residuals2(i, h);
+      votes_(i, h) = r2 <= cutoff2 ? std::exp(-std::sqrt(r2) * decay) : 0.f;
+    }
+  }
+  norms2_ = votes_.rowwise().squaredNorm();
+}
+
+float SoftPreferences::Distance(int a, int b) const {
+  const float dot = votes_.row(a).dot(votes_.row(b));
+  const float denominator = norms2_(a) + norms2_(b) - dot;
+  return dot > 0 && denominator > 0 ? 1 - dot / denominator : 1.f;
+}
+
+void SoftPreferences::IntersectInto(int keep, int gone) {
+  votes_.row(keep) = votes_.row(keep).cwiseMin(votes_.row(gone));
+  norms2_(keep) = votes_.row(keep).squaredNorm();
+}
+
+std::string TLinkageOptions::Check() const {
+  if (std::string e = sampling.Check(); !e.empty()) return e;
+  if (hypotheses < 1 || min_points < 3) return "hypotheses >= 1 and min_points >= 3 expected";
+  if (!(tau > 0 && std::isfinite(tau))) return "tau must be finite and > 0";
+  if (hypotheses > kMaxHypotheses) {
+    return "hypotheses must be <= " + std::to_string(kMaxHypotheses) +
+           " (the votes are points x hypotheses floats)";
+  }
+  return "";
+}
+
+TLinkage::TLinkage(const TLinkageOptions& options) : options_(options) {
+  if (std::string e = options.Check(); !e.empty()) {
+    throw std::invalid_argument("T-Linkage options: " + e);
+  }
+}
+
+Segmentation TLinkage::Segment(std::span<const Correspondence> input) const {
+  return SegmentInCanonicalOrder(
+      input, [this](std::span<const Correspondence> c) { return SegmentCanonical(c); });
+}
+
+Segmentation TLinkage::SegmentCanonical(std::span<const Correspondence> c) const {
+  const std::vector<Pose3> hypotheses =
+      SampleHypothesesOverAll(c, options_.sampling, options_.hypotheses, options_.seed);
+  if (hypotheses.empty()) return ClustersToMotions(c, {}, options_.min_points);
+  SoftPreferences preferences(NormalisedResiduals(c, hypotheses), options_.tau);
+  return ClustersToMotions(c, Agglomerate(preferences, int(c.size())), options_.min_points);
+}
+
+}  // namespace mmvo
