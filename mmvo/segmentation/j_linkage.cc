@@ -57,16 +57,11 @@ JLinkage::JLinkage(const JLinkageOptions& options) : options_(options) {
 }
 
 Segmentation JLinkage::Segment(std::span<const Correspondence> input) const {
-  return SegmentInCanonicalOrder(
-      input, [this](std::span<const Correspondence> c) { return SegmentCanonical(c); });
-}
-
-Segmentation JLinkage::SegmentCanonical(std::span<const Correspondence> c) const {
-  const std::vector<Pose3> hypotheses =
-      SampleHypothesesOverAll(c, options_.sampling, options_.hypotheses, options_.seed);
-  if (hypotheses.empty()) return ClustersToMotions(c, {}, options_.min_points);
-  PreferenceSets sets(NormalisedResiduals(c, hypotheses), options_.chi2_inlier);
-  return ClustersToMotions(c, Agglomerate(sets, int(c.size())), options_.min_points);
+  return SegmentInCanonicalOrder(input, [this](std::span<const Correspondence> c) {
+    return SegmentByLinkage(c, options_, [this](const ResidualMatrix& residuals2) {
+      return PreferenceSets(residuals2, options_.chi2_inlier);
+    });
+  });
 }
 
 }  // namespace mmvo

@@ -30,7 +30,6 @@ class JLinkage : public MotionSegmenter {
   Segmentation Segment(std::span<const Correspondence> correspondences) const override;
 
  private:
-  Segmentation SegmentCanonical(std::span<const Correspondence> c) const;
   JLinkageOptions options_;
 };
 

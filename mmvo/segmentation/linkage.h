@@ -85,4 +85,18 @@ std::vector<std::vector<int>> Agglomerate(Preferences& preferences, int n) {
   return clusters;
 }
 
+// A linkage method end to end on points in canonical order: hypotheses from `options`
+// (sampling, hypotheses, seed), the preferences `make_preferences` builds from their squared
+// normalised residuals, clustering, and the clusters of at least `options.min_points` as
+// motions.
+template <class Options, class MakePreferences>
+Segmentation SegmentByLinkage(std::span<const Correspondence> c, const Options& options,
+                              MakePreferences make_preferences) {
+  const std::vector<Pose3> hypotheses =
+      SampleHypothesesOverAll(c, options.sampling, options.hypotheses, options.seed);
+  if (hypotheses.empty()) return ClustersToMotions(c, {}, options.min_points);
+  auto preferences = make_preferences(NormalisedResiduals(c, hypotheses));
+  return ClustersToMotions(c, Agglomerate(preferences, int(c.size())), options.min_points);
+}
+
 }  // namespace mmvo

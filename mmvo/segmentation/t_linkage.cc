@@ -49,16 +49,11 @@ TLinkage::TLinkage(const TLinkageOptions& options) : options_(options) {
 }
 
 Segmentation TLinkage::Segment(std::span<const Correspondence> input) const {
-  return SegmentInCanonicalOrder(
-      input, [this](std::span<const Correspondence> c) { return SegmentCanonical(c); });
-}
-
-Segmentation TLinkage::SegmentCanonical(std::span<const Correspondence> c) const {
-  const std::vector<Pose3> hypotheses =
-      SampleHypothesesOverAll(c, options_.sampling, options_.hypotheses, options_.seed);
-  if (hypotheses.empty()) return ClustersToMotions(c, {}, options_.min_points);
-  SoftPreferences preferences(NormalisedResiduals(c, hypotheses), options_.tau);
-  return ClustersToMotions(c, Agglomerate(preferences, int(c.size())), options_.min_points);
+  return SegmentInCanonicalOrder(input, [this](std::span<const Correspondence> c) {
+    return SegmentByLinkage(c, options_, [this](const ResidualMatrix& residuals2) {
+      return SoftPreferences(residuals2, options_.tau);
+    });
+  });
 }
 
 }  // namespace mmvo

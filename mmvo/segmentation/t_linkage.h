@@ -52,7 +52,6 @@ class TLinkage : public MotionSegmenter {
   Segmentation Segment(std::span<const Correspondence> correspondences) const override;
 
  private:
-  Segmentation SegmentCanonical(std::span<const Correspondence> c) const;
   TLinkageOptions options_;
 };
 
