@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,29 +81,72 @@ bool Kabsch(std::span<const Correspondence> correspondences, std::span<const int
   return to_from_from->matrix().allFinite();
 }
 
-// Gauss-Newton steps on the summed NormalisedResidual2, left perturbation (rotation, shift).
+// True when every point's noise is isotropic: weighted Kabsch is then the exact fit.
+bool Isotropic(std::span<const Correspondence> correspondences, std::span<const int> indices) {
+  return std::all_of(indices.begin(), indices.end(), [&](int i) {
+    return correspondences[i].SigmaRay() == correspondences[i].sigma;
+  });
+}
+
+// Most fits settle in 3-4 steps; a small, far cluster (along-ray sigma 20 times the across one)
+// may take up to 10. Two steps (the count until 2026-12) left such a cluster's fit 0.4-0.5
+// sigma from the fixed point's predictions at its points (sequence V, 80-85 and 214-219).
+// Points of several bodies (a mixed small cluster, outliers) may never settle: they stop
+// here, with a fit that explains few of them either way.
+constexpr int kMaxRefineSteps = 10;
+
+// One Gauss-Newton step on the summed NormalisedResidual2 (left perturbation: rotation,
+// shift), with the information of the rays as `motion` turns them. Its size is
+// step' normal step, the chi-square by which it moves the fit; false if it is not finite.
+bool GaussNewtonStep(std::span<const Correspondence> correspondences, std::span<const int> indices,
+                     const Pose3& motion, Eigen::Matrix<double, 6, 1>* step, double* step_chi2) {
+  // The Jacobian is [-[m]x, I] for the moved point m, so the normal matrix has the blocks
+  // [[-[m]x W [m]x, [m]x W], [.., W]] for the information W, summed here block by block.
+  Eigen::Matrix3d turn_turn = Eigen::Matrix3d::Zero(), turn_shift = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d shift_shift = Eigen::Matrix3d::Zero();
+  Vec3 turn_gradient = Vec3::Zero(), shift_gradient = Vec3::Zero();
+  for (int i : indices) {
+    const Correspondence& c = correspondences[i];
+    const Vec3 moved = motion * c.from;
+    const Eigen::Matrix3d information = Information(c, motion.linear());
+    const Eigen::Matrix3d hat = Hat(moved), hat_information = hat * information;
+    const Vec3 weighted_error = information * (moved - c.to);
+    turn_turn.noalias() -= hat_information * hat;
+    turn_shift += hat_information;
+    shift_shift += information;
+    turn_gradient += moved.cross(weighted_error);
+    shift_gradient += weighted_error;
+  }
+  Eigen::Matrix<double, 6, 6> normal;
+  normal << turn_turn, turn_shift, turn_shift.transpose(), shift_shift;
+  Eigen::Matrix<double, 6, 1> gradient;
+  gradient << turn_gradient, shift_gradient;
+  *step = -normal.ldlt().solve(gradient);
+  *step_chi2 = step->dot(normal * *step);
+  return step->allFinite() && std::isfinite(*step_chi2);
+}
+
+// Gauss-Newton steps until one moves the fit by less than `tolerance_chi2` or after
+// `max_steps`. The fixed point is self-consistent: the least-squares fit under the
+// information at its own rotation. The steps ignore how the information turns with the
+// rotation, so a step can raise the summed NormalisedResidual2; undoing such steps made the
+// segmentation worse (sequence V, 4 seeds: 1.89-1.96 % against 1.84 %). On V's key-frame
+// pairs the fixed point lies 0.32 sigma from the movers' true motions (median at their
+// points), the weighted Kabsch start 0.75 sigma.
 void RefineAnisotropic(std::span<const Correspondence> correspondences,
-                       std::span<const int> indices, int iterations, Pose3* to_from_from) {
-  for (int it = 0; it < iterations; ++it) {
-    Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
-    for (int i : indices) {
-      const Correspondence& c = correspondences[i];
-      const Vec3 moved = *to_from_from * c.from;
-      Eigen::Matrix<double, 3, 6> jacobian;
-      jacobian << -Hat(moved), Eigen::Matrix3d::Identity();
-      const Eigen::Matrix3d information = Information(c, to_from_from->linear());
-      normal += jacobian.transpose() * information * jacobian;
-      gradient += jacobian.transpose() * information * (moved - c.to);
-    }
-    const Eigen::Matrix<double, 6, 1> step = -normal.ldlt().solve(gradient);
-    if (!step.allFinite()) return;
+                       std::span<const int> indices, int max_steps, double tolerance_chi2,
+                       Pose3* to_from_from) {
+  for (int it = 0; it < max_steps; ++it) {
+    Eigen::Matrix<double, 6, 1> step;
+    double step_chi2 = 0;
+    if (!GaussNewtonStep(correspondences, indices, *to_from_from, &step, &step_chi2)) return;
     const double angle = step.head<3>().norm();
     const Eigen::Matrix3d turn =
         angle > 0 ? Eigen::AngleAxisd(angle, step.head<3>() / angle).toRotationMatrix()
                   : Eigen::Matrix3d::Identity();
     to_from_from->linear() = turn * to_from_from->linear();
     to_from_from->translation() = turn * to_from_from->translation() + step.tail<3>();
+    if (step_chi2 < tolerance_chi2) return;
   }
 }
 
@@ -137,11 +181,30 @@ bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<c
                     Pose3* to_from_from) {
   if (indices.size() < 3) return false;
   if (!Kabsch(correspondences, indices, to_from_from)) return false;
-  const bool isotropic = std::all_of(indices.begin(), indices.end(), [&](int i) {
-    return correspondences[i].SigmaRay() == correspondences[i].sigma;
-  });
-  if (!isotropic) RefineAnisotropic(correspondences, indices, 2, to_from_from);
+  if (!Isotropic(correspondences, indices)) {
+    RefineAnisotropic(correspondences, indices, kMaxRefineSteps, kFitToleranceChi2, to_from_from);
+  }
   return to_from_from->matrix().allFinite();
+}
+
+bool RefineRigidMotion(std::span<const Correspondence> correspondences,
+                       std::span<const int> indices, Pose3* to_from_from, double tolerance_chi2) {
+  Pose3 kabsch;  // also the check for degenerate points
+  if (indices.size() < 3 || !Kabsch(correspondences, indices, &kabsch)) return false;
+  const bool isotropic = Isotropic(correspondences, indices);
+  if (isotropic || !to_from_from->matrix().allFinite()) *to_from_from = kabsch;
+  if (!isotropic) {
+    RefineAnisotropic(correspondences, indices, kMaxRefineSteps, tolerance_chi2, to_from_from);
+  }
+  return to_from_from->matrix().allFinite();
+}
+
+double RefinementStepChi2(std::span<const Correspondence> correspondences,
+                          std::span<const int> indices, const Pose3& to_from_from) {
+  Eigen::Matrix<double, 6, 1> step;
+  double step_chi2 = 0;
+  const bool finite = GaussNewtonStep(correspondences, indices, to_from_from, &step, &step_chi2);
+  return finite ? step_chi2 : std::numeric_limits<double>::infinity();
 }
 
 double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from) {

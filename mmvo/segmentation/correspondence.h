@@ -41,11 +41,33 @@ void CheckCorrespondences(std::span<const Correspondence> correspondences);
 Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const Vec3& to,
                                     double to_sigma_z, double fx, double pixel_sigma);
 
-// Rigid motion (no scale) that best maps from onto to: the minimum of the summed
-// NormalisedResidual2 (weighted Kabsch, then Gauss-Newton on the two-part noise). Needs at
-// least 3 non-collinear points; returns false otherwise.
+// FitRigidMotion stops refining when a step moves the fit by less than this [chi-square].
+constexpr double kFitToleranceChi2 = 1e-6;
+
+// Rigid motion (no scale) that best maps from onto to under the two-part noise: weighted
+// Kabsch, then Gauss-Newton on the summed NormalisedResidual2 until a step is negligible
+// (RefinementStepChi2 below kFitToleranceChi2), each step with the information of the rays as
+// the motion before it turns them. Needs at least 3 non-collinear points; returns false
+// otherwise.
 bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<const int> indices,
                     Pose3* to_from_from);
+
+// FitRigidMotion's refinement from `to_from_from` (when finite) instead of the weighted
+// Kabsch start, normally to the same fixed point (the benchmark scores no differently), until
+// a step moves the fit by less than `tolerance_chi2`. A refit of points a motion already
+// nearly explains (a few members changed, one motion tried for two parts) takes fewer steps;
+// a test that needs less precision than a fit can stop sooner. Isotropic noise is fitted
+// exactly, as by FitRigidMotion. False, with `to_from_from` unchanged, for fewer than 3 or
+// collinear points.
+bool RefineRigidMotion(std::span<const Correspondence> correspondences,
+                       std::span<const int> indices, Pose3* to_from_from,
+                       double tolerance_chi2 = kFitToleranceChi2);
+
+// How far one more Gauss-Newton step of FitRigidMotion would move `to_from_from`, as the
+// chi-square step' normal step (infinite when the step is not finite). A converged fit is
+// below kFitToleranceChi2.
+double RefinementStepChi2(std::span<const Correspondence> correspondences,
+                          std::span<const int> indices, const Pose3& to_from_from);
 
 // Squared Mahalanobis residual of a correspondence under a motion: the difference against its
 // covariance, sigma^2 across the rays and half of sigma_ray^2 along each key frame's ray (the

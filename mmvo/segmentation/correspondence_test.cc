@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 
 #include "mmvo/io/input_error.h"
 #include "mmvo/segmentation/synthetic_correspondences.h"
@@ -41,6 +42,82 @@ TEST(FitRigidMotion, ExactOnNoiseFreePointsWithAlongRayNoise) {
   Pose3 motion;
   ASSERT_TRUE(FitRigidMotion(c.correspondences, all, &motion));
   EXPECT_TRUE(motion.isApprox(c.motions[0], 1e-9));
+}
+
+// A box face 5.4 m away seen by stereo: 11 points over half a metre, along-ray sigma 23 times
+// the across one, noise from both key frames (`noisy`) or none (`exact`).
+struct FarPatch {
+  Pose3 motion = Pose3::Identity();
+  std::vector<Correspondence> exact, noisy;
+  std::vector<int> all;
+};
+
+FarPatch MakeFarPatch() {
+  FarPatch patch;
+  std::mt19937 random(7);
+  std::normal_distribution<double> unit;
+  patch.motion.linear() =
+      Eigen::AngleAxisd(0.03, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
+  patch.motion.translation() = Vec3(0.05, -0.01, 0.12);
+  // Half of each variance from each key frame, along and across that frame's ray.
+  auto noise = [&](const Vec3& ray) {
+    const Vec3 along = ray.normalized(), across = along.unitOrthogonal();
+    const Vec3 other = along.cross(across);
+    return Vec3(std::sqrt(0.5) * (0.26 * unit(random) * along + 0.011 * unit(random) * across +
+                                  0.011 * unit(random) * other));
+  };
+  for (int i = 0; i < 11; ++i) {
+    const Vec3 from(0.6 + 0.05 * (i % 4), -0.1 + 0.12 * (i / 4), 5.4 + 0.02 * (i % 3));
+    Correspondence c{from, patch.motion * from, 0.011, 0.26};
+    patch.exact.push_back(c);
+    c.from += noise(c.from);
+    c.to += noise(c.to);
+    patch.noisy.push_back(c);
+    patch.all.push_back(i);
+  }
+  return patch;
+}
+
+// The weighted Kabsch start is far from the fit here: two Gauss-Newton steps (the old fixed
+// count) left a step of chi-square 0.73. The fit must be the fixed point.
+TEST(FitRigidMotion, ConvergesOnASmallFarPatch) {
+  const FarPatch patch = MakeFarPatch();
+  Pose3 fit;
+  ASSERT_TRUE(FitRigidMotion(patch.exact, patch.all, &fit));
+  EXPECT_TRUE(fit.isApprox(patch.motion, 1e-9));
+  ASSERT_TRUE(FitRigidMotion(patch.noisy, patch.all, &fit));
+  EXPECT_LT(RefinementStepChi2(patch.noisy, patch.all, fit), 1e-6) << "not the fixed point";
+  EXPECT_GT(RefinementStepChi2(patch.noisy, patch.all, patch.motion), 1e-3)
+      << "the true motion should not be a fixed point of noisy points";
+}
+
+TEST(RefineRigidMotion, ReachesFitRigidMotionsFixedPointFromAnotherStart) {
+  const FarPatch patch = MakeFarPatch();
+  Pose3 fit, refined = patch.motion;
+  ASSERT_TRUE(FitRigidMotion(patch.noisy, patch.all, &fit));
+  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.all, &refined));
+  EXPECT_LT(RefinementStepChi2(patch.noisy, patch.all, refined), 1e-6);
+  EXPECT_TRUE(refined.isApprox(fit, 1e-4)) << "from the true motion, not from Kabsch";
+  // Isotropic noise: the exact (Kabsch) fit whatever the start.
+  std::vector<Correspondence> isotropic = patch.noisy;
+  for (Correspondence& c : isotropic) c.sigma_ray = 0;
+  Pose3 kabsch, from_far = Pose3::Identity();
+  from_far.translation() = Vec3(5, 5, 5);
+  ASSERT_TRUE(FitRigidMotion(isotropic, patch.all, &kabsch));
+  ASSERT_TRUE(RefineRigidMotion(isotropic, patch.all, &from_far));
+  EXPECT_TRUE(from_far.isApprox(kabsch, 1e-12));
+}
+
+TEST(RefineRigidMotion, LeavesTheStartForCollinearOrTooFewPoints) {
+  const std::vector<Correspondence> line{{Vec3(0, 0, 4), Vec3(0, 0, 4)},
+                                         {Vec3(1, 0, 4), Vec3(1, 0, 4)},
+                                         {Vec3(2, 0, 4), Vec3(2, 0, 4)}};
+  Pose3 start = Pose3::Identity();
+  start.translation() = Vec3(1, 2, 3);
+  Pose3 motion = start;
+  EXPECT_FALSE(RefineRigidMotion(line, std::vector<int>{0, 1, 2}, &motion));
+  EXPECT_FALSE(RefineRigidMotion(line, std::vector<int>{0, 1}, &motion));
+  EXPECT_TRUE(motion.isApprox(start, 0));
 }
 
 TEST(FitRigidMotion, AlongRayNoiseWeighsLessThanCrossRayNoise) {

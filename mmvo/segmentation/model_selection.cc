@@ -101,14 +101,20 @@ double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions&
   // second motion.
   if (Separation(c, a, b) < o.min_separation_sigmas) return 0;
   const std::vector<int> both = Union(a.members, b.members);
-  Pose3 joint;
-  if (!FitRigidMotion(c, both, &joint)) return std::numeric_limits<double>::infinity();
   const double na = double(a.members.size()), nb = double(b.members.size());
   const double scale = (na * a.scale + nb * b.scale) / (na + nb);
   const double variance = scale * scale, gate = o.inlier_chi2 * variance;
+  const double penalty = 6.0 * std::log(double(both.size()));  // in units of the variance
+  // From the larger part's motion: if one motion explains both, it is near that one. The
+  // joint fit of two bodies settles slowly; stopping where a step moves the cost by 1 % of
+  // the penalty leaves the result within about 0.01 of its converged value.
+  Pose3 joint = (a.members.size() >= b.members.size() ? a : b).to_from_from;
+  if (!RefineRigidMotion(c, both, &joint, 0.01 * penalty * variance)) {
+    return std::numeric_limits<double>::infinity();
+  }
   const double separate = SeparateCost(c, a, b, gate);
   const double rise = (TruncatedCost(c, both, joint, gate) - separate) / variance;
-  return rise / (6.0 * std::log(double(both.size())));
+  return rise / penalty;
 }
 
 // Merges the pair of motions that are most alike while the best pair is indistinguishable.
@@ -251,7 +257,7 @@ void Reassign(std::span<const Correspondence> c, const ModelSelectionOptions& o,
   std::vector<FittedMotion> kept;
   for (FittedMotion& m : *motions) {
     if (int(m.members.size()) < o.min_points) continue;
-    if (!FitRigidMotion(c, m.members, &m.to_from_from)) continue;
+    if (!RefineRigidMotion(c, m.members, &m.to_from_from)) continue;
     MeasureScales(c, o, &m);
     kept.push_back(std::move(m));
   }
@@ -353,7 +359,7 @@ std::optional<FittedMotion> FitRobustly(std::span<const Correspondence> c, std::
         inliers.push_back(i);
       }
     }
-    if (!FitRigidMotion(c, inliers, &m.to_from_from)) return std::nullopt;
+    if (!RefineRigidMotion(c, inliers, &m.to_from_from)) return std::nullopt;
     members = std::move(inliers);
   }
   m.members = std::move(members);
