@@ -88,8 +88,8 @@ bool Isotropic(std::span<const Correspondence> correspondences, std::span<const 
   });
 }
 
-// Most fits settle in 3-4 steps; a small, far cluster (along-ray sigma 20 times the across one)
-// may take up to 10. Two steps (the count until 2026-12) left such a cluster's fit 0.4-0.5
+// Most fits settle in 3-4 steps; a small, far cluster (along-ray sigma 23 times the across one)
+// may take up to 10. Two steps (the count until 2026-12-16) left such a cluster's fit 0.4-0.5
 // sigma from the fixed point's predictions at its points (sequence V, 80-85 and 214-219).
 // Points of several bodies (a mixed small cluster, outliers) may never settle: they stop
 // here, with a fit that explains few of them either way.
@@ -192,11 +192,13 @@ bool RefineRigidMotion(std::span<const Correspondence> correspondences,
   Pose3 kabsch;  // also the check for degenerate points
   if (indices.size() < 3 || !Kabsch(correspondences, indices, &kabsch)) return false;
   const bool isotropic = Isotropic(correspondences, indices);
-  if (isotropic || !to_from_from->matrix().allFinite()) *to_from_from = kabsch;
+  Pose3 refined = isotropic || !to_from_from->matrix().allFinite() ? kabsch : *to_from_from;
   if (!isotropic) {
-    RefineAnisotropic(correspondences, indices, kMaxRefineSteps, tolerance_chi2, to_from_from);
+    RefineAnisotropic(correspondences, indices, kMaxRefineSteps, tolerance_chi2, &refined);
   }
-  return to_from_from->matrix().allFinite();
+  if (!refined.matrix().allFinite()) return false;
+  *to_from_from = refined;
+  return true;
 }
 
 double RefinementStepChi2(std::span<const Correspondence> correspondences,

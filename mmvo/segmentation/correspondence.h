@@ -41,24 +41,27 @@ void CheckCorrespondences(std::span<const Correspondence> correspondences);
 Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const Vec3& to,
                                     double to_sigma_z, double fx, double pixel_sigma);
 
-// FitRigidMotion stops refining when a step moves the fit by less than this [chi-square].
+// FitRigidMotion stops refining after a step that moved the fit by less than this: the drop
+// of the summed NormalisedResidual2 that the step predicts (step' normal step), in units of
+// the stated sigmas [chi-square].
 constexpr double kFitToleranceChi2 = 1e-6;
 
 // Rigid motion (no scale) that best maps from onto to under the two-part noise: weighted
-// Kabsch, then Gauss-Newton on the summed NormalisedResidual2 until a step is negligible
-// (RefinementStepChi2 below kFitToleranceChi2), each step with the information of the rays as
-// the motion before it turns them. Needs at least 3 non-collinear points; returns false
-// otherwise.
+// Kabsch, then Gauss-Newton on the summed NormalisedResidual2, each step with the information
+// of the rays as the motion before it turns them, until the last step moved the fit by less
+// than kFitToleranceChi2 or after 10 steps (points of several bodies may never settle).
+// Needs at least 3 non-collinear points; returns false otherwise.
 bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<const int> indices,
                     Pose3* to_from_from);
 
-// FitRigidMotion's refinement from `to_from_from` (when finite) instead of the weighted
-// Kabsch start, normally to the same fixed point (the benchmark scores no differently), until
-// a step moves the fit by less than `tolerance_chi2`. A refit of points a motion already
-// nearly explains (a few members changed, one motion tried for two parts) takes fewer steps;
-// a test that needs less precision than a fit can stop sooner. Isotropic noise is fitted
-// exactly, as by FitRigidMotion. False, with `to_from_from` unchanged, for fewer than 3 or
-// collinear points.
+// FitRigidMotion's refinement from the rigid motion `to_from_from` instead of the weighted
+// Kabsch start (which it uses when `to_from_from` is not finite), normally to the same fixed
+// point (the benchmark scores no differently), until the last step moved the fit by less
+// than `tolerance_chi2` or after 10 steps. A refit of points a motion already nearly explains
+// (a few members changed, one motion tried for two parts) takes fewer steps; a test that
+// needs less precision than a fit can stop sooner. Isotropic noise is fitted exactly, as by
+// FitRigidMotion, and the start is ignored. False, with `to_from_from` unchanged, for fewer
+// than 3 or collinear points.
 bool RefineRigidMotion(std::span<const Correspondence> correspondences,
                        std::span<const int> indices, Pose3* to_from_from,
                        double tolerance_chi2 = kFitToleranceChi2);

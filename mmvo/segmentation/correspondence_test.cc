@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "mmvo/io/input_error.h"
@@ -44,17 +45,17 @@ TEST(FitRigidMotion, ExactOnNoiseFreePointsWithAlongRayNoise) {
   EXPECT_TRUE(motion.isApprox(c.motions[0], 1e-9));
 }
 
-// A box face 5.4 m away seen by stereo: 11 points over half a metre, along-ray sigma 23 times
-// the across one, noise from both key frames (`noisy`) or none (`exact`).
+// A box face 5.4 m away seen by stereo: 11 points over 0.15 x 0.24 m, along-ray sigma 23
+// times the across one, noise from both key frames (`noisy`) or none (`exact`).
 struct FarPatch {
   Pose3 motion = Pose3::Identity();
   std::vector<Correspondence> exact, noisy;
-  std::vector<int> all;
+  std::vector<int> indices;
 };
 
 FarPatch MakeFarPatch() {
   FarPatch patch;
-  std::mt19937 random(7);
+  std::mt19937 generator(7);
   std::normal_distribution<double> unit;
   patch.motion.linear() =
       Eigen::AngleAxisd(0.03, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
@@ -63,8 +64,10 @@ FarPatch MakeFarPatch() {
   auto noise = [&](const Vec3& ray) {
     const Vec3 along = ray.normalized(), across = along.unitOrthogonal();
     const Vec3 other = along.cross(across);
-    return Vec3(std::sqrt(0.5) * (0.26 * unit(random) * along + 0.011 * unit(random) * across +
-                                  0.011 * unit(random) * other));
+    const double along_draw = unit(generator), across_draw = unit(generator);
+    const double other_draw = unit(generator);
+    return Vec3(std::sqrt(0.5) * (0.26 * along_draw * along + 0.011 * across_draw * across +
+                                  0.011 * other_draw * other));
   };
   for (int i = 0; i < 11; ++i) {
     const Vec3 from(0.6 + 0.05 * (i % 4), -0.1 + 0.12 * (i / 4), 5.4 + 0.02 * (i % 3));
@@ -73,39 +76,63 @@ FarPatch MakeFarPatch() {
     c.from += noise(c.from);
     c.to += noise(c.to);
     patch.noisy.push_back(c);
-    patch.all.push_back(i);
+    patch.indices.push_back(i);
   }
   return patch;
 }
 
-// The weighted Kabsch start is far from the fit here: two Gauss-Newton steps (the old fixed
-// count) left a step of chi-square 0.73. The fit must be the fixed point.
+// The weighted Kabsch start is far from the fit here. Two Gauss-Newton steps (the old fixed
+// count) leave a large next step; the fit must be the fixed point.
 TEST(FitRigidMotion, ConvergesOnASmallFarPatch) {
   const FarPatch patch = MakeFarPatch();
   Pose3 fit;
-  ASSERT_TRUE(FitRigidMotion(patch.exact, patch.all, &fit));
+  ASSERT_TRUE(FitRigidMotion(patch.exact, patch.indices, &fit));
   EXPECT_TRUE(fit.isApprox(patch.motion, 1e-9));
-  ASSERT_TRUE(FitRigidMotion(patch.noisy, patch.all, &fit));
-  EXPECT_LT(RefinementStepChi2(patch.noisy, patch.all, fit), 1e-6) << "not the fixed point";
-  EXPECT_GT(RefinementStepChi2(patch.noisy, patch.all, patch.motion), 1e-3)
+  ASSERT_TRUE(FitRigidMotion(patch.noisy, patch.indices, &fit));
+  EXPECT_LT(RefinementStepChi2(patch.noisy, patch.indices, fit), 1e-6) << "not the fixed point";
+  EXPECT_GT(RefinementStepChi2(patch.noisy, patch.indices, patch.motion), 1e-3)
       << "the true motion should not be a fixed point of noisy points";
+  // Kabsch and two steps, one at a time (an infinite tolerance stops after one step).
+  const double one_step = std::numeric_limits<double>::infinity();
+  Pose3 two_steps = Pose3::Identity();
+  two_steps.matrix()(0, 0) = std::numeric_limits<double>::quiet_NaN();  // start from Kabsch
+  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.indices, &two_steps, one_step));
+  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.indices, &two_steps, one_step));
+  EXPECT_GT(RefinementStepChi2(patch.noisy, patch.indices, two_steps), 0.1)
+      << "two steps were not enough here, which is why the fit now converges";
 }
 
-TEST(RefineRigidMotion, ReachesFitRigidMotionsFixedPointFromAnotherStart) {
+TEST(RefineRigidMotion, StartsFromTheGivenMotion) {
   const FarPatch patch = MakeFarPatch();
-  Pose3 fit, refined = patch.motion;
-  ASSERT_TRUE(FitRigidMotion(patch.noisy, patch.all, &fit));
-  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.all, &refined));
-  EXPECT_LT(RefinementStepChi2(patch.noisy, patch.all, refined), 1e-6);
-  EXPECT_TRUE(refined.isApprox(fit, 1e-4)) << "from the true motion, not from Kabsch";
-  // Isotropic noise: the exact (Kabsch) fit whatever the start.
+  Pose3 fit;
+  ASSERT_TRUE(FitRigidMotion(patch.noisy, patch.indices, &fit));
+  // One step from the fixed point stays near it; one step from Kabsch would not.
+  const double one_step = std::numeric_limits<double>::infinity();
+  Pose3 refined = fit;
+  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.indices, &refined, one_step));
+  // One step from Kabsch lands 0.17 away (matrix norm); from the fit, 7e-6.
+  EXPECT_LT((refined.matrix() - fit.matrix()).norm(), 1e-4);
+  // From the true motion, to the same fixed point.
+  refined = patch.motion;
+  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.indices, &refined));
+  EXPECT_LT(RefinementStepChi2(patch.noisy, patch.indices, refined), 1e-6);
+  EXPECT_TRUE(refined.isApprox(fit, 1e-4));
+  // A start that is not finite: FitRigidMotion's Kabsch start and result.
+  refined = Pose3::Identity();
+  refined.matrix()(1, 2) = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(RefineRigidMotion(patch.noisy, patch.indices, &refined));
+  EXPECT_TRUE(refined.matrix() == fit.matrix());
+}
+
+TEST(RefineRigidMotion, FitsIsotropicNoiseExactlyFromAnyStart) {
+  const FarPatch patch = MakeFarPatch();
   std::vector<Correspondence> isotropic = patch.noisy;
   for (Correspondence& c : isotropic) c.sigma_ray = 0;
   Pose3 kabsch, from_far = Pose3::Identity();
   from_far.translation() = Vec3(5, 5, 5);
-  ASSERT_TRUE(FitRigidMotion(isotropic, patch.all, &kabsch));
-  ASSERT_TRUE(RefineRigidMotion(isotropic, patch.all, &from_far));
-  EXPECT_TRUE(from_far.isApprox(kabsch, 1e-12));
+  ASSERT_TRUE(FitRigidMotion(isotropic, patch.indices, &kabsch));
+  ASSERT_TRUE(RefineRigidMotion(isotropic, patch.indices, &from_far));
+  EXPECT_TRUE(from_far.matrix() == kabsch.matrix());
 }
 
 TEST(RefineRigidMotion, LeavesTheStartForCollinearOrTooFewPoints) {
@@ -116,8 +143,9 @@ TEST(RefineRigidMotion, LeavesTheStartForCollinearOrTooFewPoints) {
   start.translation() = Vec3(1, 2, 3);
   Pose3 motion = start;
   EXPECT_FALSE(RefineRigidMotion(line, std::vector<int>{0, 1, 2}, &motion));
+  EXPECT_TRUE(motion.matrix() == start.matrix());
   EXPECT_FALSE(RefineRigidMotion(line, std::vector<int>{0, 1}, &motion));
-  EXPECT_TRUE(motion.isApprox(start, 0));
+  EXPECT_TRUE(motion.matrix() == start.matrix());
 }
 
 TEST(FitRigidMotion, AlongRayNoiseWeighsLessThanCrossRayNoise) {

@@ -56,10 +56,6 @@ double TruncatedCost(std::span<const Correspondence> c, std::span<const int> mem
   return cost;
 }
 
-// Model selection between one motion for both parts and one each: how much the cost rises
-// with one motion, in units of the parts' pooled noise variance, over the BIC penalty of the
-// six parameters saved (6 ln n). At most 1: the single motion is as good; infinite when the
-// union cannot be fit.
 // How far apart two motions put the points of the smaller one: median over its points of the
 // distance between the two predictions, in units of the stated sigmas.
 double Separation(std::span<const Correspondence> c, const FittedMotion& a, const FittedMotion& b) {
@@ -94,6 +90,16 @@ double SeparateCost(std::span<const Correspondence> c, const FittedMotion& a, co
   return sum;
 }
 
+// The merge test's joint fit stops after a step that moved the cost by less than this share
+// of the BIC penalty: the last step changed MergeCost by less than 0.01. The joint fit of two
+// bodies settles slowly, and the rest of it would mostly lower the joint cost, so an
+// unfinished fit errs against merging.
+constexpr double kJointFitTolerance = 0.01;
+
+// Model selection between one motion for both parts and one each: how much the cost rises
+// with one motion, in units of the parts' pooled noise variance, over the BIC penalty of the
+// six parameters saved (6 ln n). At most 1: the single motion is as good; infinite when the
+// union cannot be fit.
 double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions& o,
                  const FittedMotion& a, const FittedMotion& b) {
   // Motions closer than the stated noise are one body whatever the fit says: nearby points
@@ -104,17 +110,15 @@ double MergeCost(std::span<const Correspondence> c, const ModelSelectionOptions&
   const double na = double(a.members.size()), nb = double(b.members.size());
   const double scale = (na * a.scale + nb * b.scale) / (na + nb);
   const double variance = scale * scale, gate = o.inlier_chi2 * variance;
-  const double penalty = 6.0 * std::log(double(both.size()));  // in units of the variance
-  // From the larger part's motion: if one motion explains both, it is near that one. The
-  // joint fit of two bodies settles slowly; stopping where a step moves the cost by 1 % of
-  // the penalty leaves the result within about 0.01 of its converged value.
+  const double bic_penalty = 6.0 * std::log(double(both.size()));  // in units of the variance
+  // From the larger part's motion: if one motion explains both, it is near that one.
   Pose3 joint = (a.members.size() >= b.members.size() ? a : b).to_from_from;
-  if (!RefineRigidMotion(c, both, &joint, 0.01 * penalty * variance)) {
+  if (!RefineRigidMotion(c, both, &joint, kJointFitTolerance * bic_penalty * variance)) {
     return std::numeric_limits<double>::infinity();
   }
   const double separate = SeparateCost(c, a, b, gate);
   const double rise = (TruncatedCost(c, both, joint, gate) - separate) / variance;
-  return rise / penalty;
+  return rise / bic_penalty;
 }
 
 // Merges the pair of motions that are most alike while the best pair is indistinguishable.
