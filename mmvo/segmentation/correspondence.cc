@@ -179,12 +179,12 @@ Correspondence StereoCorrespondence(const Vec3& from, double from_sigma_z, const
 
 bool FitRigidMotion(std::span<const Correspondence> correspondences, std::span<const int> indices,
                     Pose3* to_from_from) {
-  if (indices.size() < 3) return false;
-  if (!Kabsch(correspondences, indices, to_from_from)) return false;
-  if (!Isotropic(correspondences, indices)) {
-    RefineAnisotropic(correspondences, indices, kMaxRefineSteps, kFitToleranceChi2, to_from_from);
-  }
-  return to_from_from->matrix().allFinite();
+  // A start that is not finite: RefineRigidMotion starts from the weighted Kabsch fit.
+  Pose3 fit;
+  fit.matrix().setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (!RefineRigidMotion(correspondences, indices, &fit)) return false;
+  *to_from_from = fit;
+  return true;
 }
 
 bool RefineRigidMotion(std::span<const Correspondence> correspondences,
