@@ -47,7 +47,7 @@ add_test(NAME classic_vo_paper COMMAND classic_vo_test --gtest_filter=Paper.*
 set_tests_properties(classic_vo_paper PROPERTIES LABELS paper TIMEOUT 3600)
 # Motion segmentation accuracy on the benchmark's synthetic cases (issue 5's acceptance).
 mmvo_test(segmentation_gate_test SOURCES segmentation_gate_test.cc
-  DEPS mmvo_eval sim_dataset sim_scenario LABELS gate TIMEOUT 900)
+  DEPS mmvo_bench sim_dataset sim_scenario LABELS gate TIMEOUT 900)
 target_compile_definitions(segmentation_gate_test PRIVATE
   MMVO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/segmentation_gate")
 # Embree against OSMesa on views of every paper scenario (issue 6's cross-check).

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <map>
 
-#include "mmvo/eval/keyframe_pairs.h"
-#include "mmvo/eval/segmentation_benchmark.h"
+#include "mmvo/bench/keyframe_pairs.h"
+#include "mmvo/bench/segmentation_benchmark.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
 

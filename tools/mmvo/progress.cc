@@ -39,4 +39,21 @@ void Progress::Finish() {
   if (terminal_) std::fprintf(out_, "\n");
 }
 
+void TaskProgress::Update(const std::string& task, const std::string& unit, int done, int total) {
+  if (!current_ || task != task_) {
+    if (current_) current_->Finish();
+    current_ = std::make_unique<Progress>(task, stderr, unit);
+    task_ = task;
+  }
+  current_->Update(done, total);
+  if (done >= total) {
+    current_->Finish();
+    current_.reset();
+  }
+}
+
+TaskProgress::~TaskProgress() {
+  if (current_) current_->Finish();
+}
+
 }  // namespace mmvo_cli

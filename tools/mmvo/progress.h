@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 namespace mmvo_cli {
@@ -20,6 +21,18 @@ class Progress {
   bool terminal_;
   std::chrono::steady_clock::time_point start_, last_print_;
   int last_percent_ = -1;
+};
+
+// Progress of a sequence of named tasks (a library reports task, unit, done, total): a new
+// Progress whenever the task changes, finished when it is done.
+class TaskProgress {
+ public:
+  void Update(const std::string& task, const std::string& unit, int done, int total);
+  ~TaskProgress();
+
+ private:
+  std::string task_;
+  std::unique_ptr<Progress> current_;
 };
 
 }  // namespace mmvo_cli

@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <opencv2/core.hpp>
 
+#include "mmvo/bench/run_benchmark.h"
 #include "mmvo/io/text_file.h"
 #include "mmvo/pipeline/classic_run.h"
 #include "tools/mmvo/progress.h"
@@ -86,28 +85,10 @@ int RunRun(const RunFlags& f) {
 }
 
 int RunBenchRun(const BenchRunFlags& f) {
-  cv::setNumThreads(1);  // one core: the real-time target
-  const mmvo::RunOptions options = Options(f.config);
-  const mmvo::StereoSequence sequence(f.dataset);
-  mmvo::ClassicRunRequest request;
-  request.max_frames = f.frames;
-  request.write = false;
-  const mmvo::ClassicRunSummary summary = mmvo::RunClassic(sequence, "", options, request);
-  const double frames = std::max(1, summary.frames);
-  nlohmann::json json;
-  json["frames"] = summary.frames;
-  json["fps"] = 1000.0 * frames / summary.times.ProcessingMs();
-  const auto read = summary.times.total_ms.find("read");
-  const double read_ms = read == summary.times.total_ms.end() ? 0.0 : read->second;
-  json["fps_with_reading"] = 1000.0 * frames / (summary.times.ProcessingMs() + read_ms);
-  std::printf("%-10s %8s\n", "stage", "ms/frame");
-  for (const auto& [stage, ms] : summary.times.total_ms) {
-    json["ms_per_stage"][stage] = ms / frames;
-    std::printf("%-10s %8.2f\n", stage.c_str(), ms / frames);
-  }
-  std::printf("%d frames, one thread: %.1f frames/s (%.1f with PNG reading)\n", summary.frames,
-              json["fps"].get<double>(), json["fps_with_reading"].get<double>());
-  if (!f.json.empty()) mmvo::WriteTextFile(f.json, json.dump(2) + "\n");
+  const mmvo::RunBenchmark result =
+      mmvo::BenchmarkClassicRun(mmvo::StereoSequence(f.dataset), Options(f.config), f.frames);
+  std::printf("%s", result.Table().c_str());
+  if (!f.json.empty()) mmvo::WriteTextFile(f.json, result.Json().dump(2) + "\n");
   return 0;
 }
 

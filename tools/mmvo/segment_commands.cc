@@ -2,17 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <map>
 
-#include "mmvo/eval/keyframe_pairs.h"
-#include "mmvo/eval/segmentation_benchmark.h"
+#include "mmvo/bench/segmentation_suite.h"
 #include "mmvo/io/text_file.h"
 #include "tools/mmvo/progress.h"
 
 namespace mmvo_cli {
-
-namespace fs = std::filesystem;
 
 CLI::App* AddSegmentCommand(CLI::App& app, SegmentFlags& f) {
   CLI::App* cmd = app.add_subcommand(
@@ -98,83 +93,27 @@ int RunSegment(const SegmentFlags& f) {
   return 0;
 }
 
-namespace {
-
-std::vector<mmvo::MethodScore> ScoreSet(const std::string& set,
-                                        const std::vector<mmvo::SegmentationCase>& cases,
-                                        const BenchSegmentationFlags& f) {
-  std::vector<mmvo::MethodScore> scores;
-  for (const std::string& name : f.methods) {
-    const auto method = mmvo::MakeSegmenter(name);
-    Progress progress("bench segmentation " + set + " " + name, stderr, "cases");
-    scores.push_back(mmvo::ScoreMethod(*method, cases,
-                                       [&](int done, int total) { progress.Update(done, total); }));
-    progress.Finish();
-    if (!f.per_case) continue;
-    for (const mmvo::CaseScore& c : scores.back().per_case) {
-      std::printf("%-18s %-36s %7.2f %% wrong  %d/%d motions  %7.2f ms\n", name.c_str(),
-                  c.name.c_str(), c.misclassification, c.found_motions, c.true_motions, c.ms);
-    }
-  }
-  return scores;
-}
-
-}  // namespace
-
 int RunBenchSegmentation(const BenchSegmentationFlags& f) {
-  const mmvo::BenchmarkNoise noise{f.depth_sigma_at_1m, f.lateral_sigma_at_1m};
-  std::map<std::string, std::vector<mmvo::SegmentationCase>> sets;
-  sets["synthetic"] = mmvo::SyntheticSegmentationCases(f.seeds, noise);
-  for (const std::string& dataset : f.datasets) {
-    Progress progress("key-frame pairs of " + dataset, stderr, "pairs");
-    mmvo::KeyframePairOptions options;
-    options.pairs = f.pairs;
-    options.observable_sigmas = f.observable_sigmas;
-    auto pairs = mmvo::KeyframePairCases(
-        dataset, options, [&](int done, int total) { progress.Update(done, total); });
-    progress.Finish();
-    sets["rendered:" + fs::path(dataset).filename().string()] = std::move(pairs);
-  }
-  // Time is measured once per method, on the 1000-point case, and shown in every table.
-  std::map<std::string, double> ms;
-  for (const std::string& name : f.methods) {
-    ms[name] = mmvo::MillisecondsFor1000Points(*mmvo::MakeSegmenter(name), f.timing_repeats, noise);
-  }
-  auto timed = [&](std::vector<mmvo::MethodScore> scores) {
-    for (mmvo::MethodScore& s : scores) s.ms_1000_points = ms[s.method];
-    return scores;
+  mmvo::SegmentationSuiteOptions options;
+  options.methods = f.methods;
+  options.seeds = f.seeds;
+  options.noise = {f.depth_sigma_at_1m, f.lateral_sigma_at_1m};
+  options.timing_repeats = f.timing_repeats;
+  options.datasets.assign(f.datasets.begin(), f.datasets.end());
+  options.pairs.pairs = f.pairs;
+  options.pairs.observable_sigmas = f.observable_sigmas;
+  options.per_case = f.per_case;
+  TaskProgress progress;
+  mmvo::SegmentationSuiteCallbacks callbacks;
+  callbacks.progress = [&](const std::string& task, const std::string& unit, int done, int total) {
+    progress.Update(task, unit, done, total);
   };
-  nlohmann::json json;
-  std::map<std::string, std::vector<mmvo::CaseScore>> every_case;  // per method, all sets
-  size_t cases_in_all = 0;
-  for (const auto& [set, cases] : sets) {
-    const std::vector<mmvo::MethodScore> scores = timed(ScoreSet(set, cases, f));
-    std::printf("%s: %zu cases\n%s\n", set.c_str(), cases.size(),
-                mmvo::SegmentationBenchmarkTable(scores).c_str());
-    json["sets"][set] = mmvo::SegmentationBenchmarkJson(scores);
-    for (const mmvo::MethodScore& score : scores) {
-      auto& list = every_case[score.method];
-      list.insert(list.end(), score.per_case.begin(), score.per_case.end());
-    }
-    cases_in_all += cases.size();
-  }
-  // The overall figures come from the sets' per-case scores: nothing is segmented twice.
-  std::vector<mmvo::MethodScore> overall;
-  for (const std::string& name : f.methods) {
-    overall.push_back(mmvo::Summarise(name, every_case[name]));
-  }
-  overall = timed(overall);
-  std::printf(
-      "all %zu cases (synthetic noise at 1 m: %.4f m along the ray, %.4f m across; ms on\n"
-      "1000 synthetic points, one thread)\n%s",
-      cases_in_all, f.depth_sigma_at_1m, f.lateral_sigma_at_1m,
-      mmvo::SegmentationBenchmarkTable(overall).c_str());
-  if (!f.json.empty()) {
-    const nlohmann::json figures = mmvo::SegmentationBenchmarkJson(overall);
-    json["methods"] = figures["methods"];
-    json["units"] = figures["units"];
-    mmvo::WriteTextFile(f.json, json.dump(2) + "\n");
-  }
+  callbacks.text = [](const std::string& text) {
+    std::fputs(text.c_str(), stdout);
+    std::fflush(stdout);
+  };
+  const nlohmann::json json = mmvo::RunSegmentationSuite(options, callbacks);
+  if (!f.json.empty()) mmvo::WriteTextFile(f.json, json.dump(2) + "\n");
   return 0;
 }
 

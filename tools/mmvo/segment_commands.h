@@ -1,5 +1,5 @@
 // `mmvo segment` and `mmvo bench segmentation`: flags and the thin code that calls
-// mmvo/segmentation and the benchmark in mmvo/eval.
+// mmvo/segmentation and the benchmark in mmvo/bench.
 #pragma once
 
 #include <CLI/CLI.hpp>

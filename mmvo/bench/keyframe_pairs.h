@@ -12,16 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "mmvo/eval/segmentation_benchmark.h"
+#include "mmvo/bench/segmentation_benchmark.h"
+#include "mmvo/frontend/descriptor_matcher.h"
 
 namespace mmvo {
 
 struct KeyframePairOptions {
   int interval = 5;              // frames between the two of a pair (the paper's rule) [frames]
   int pairs = 30;                // pairs spread evenly over the sequence [count]
-  int max_hamming = 50;          // descriptor match: at most this distance [bits]
-  double ratio = 0.75;           // and below this share of the second best
-  double max_flow_px = 60;       // and at most this far apart in the image [px]
+  DescriptorMatchOptions match;  // mutual best descriptor matches between the two frames
   double pixel_sigma = 0.5;      // feature position noise for the correspondence sigma [px]
   double truth_chi2 = 16.27;     // a correspondence is right when its body's true motion
                                  // explains it within this normalised residual^2 (99.9 %)

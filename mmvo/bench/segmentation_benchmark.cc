@@ -1,4 +1,4 @@
-#include "mmvo/eval/segmentation_benchmark.h"
+#include "mmvo/bench/segmentation_benchmark.h"
 
 #include <algorithm>
 #include <chrono>

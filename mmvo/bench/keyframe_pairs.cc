@@ -1,10 +1,11 @@
-#include "mmvo/eval/keyframe_pairs.h"
+#include "mmvo/bench/keyframe_pairs.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 
+#include "mmvo/frontend/descriptor_matcher.h"
 #include "mmvo/frontend/stereo_frame.h"
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
@@ -79,36 +80,6 @@ std::optional<BodyMotion> MotionOf(const Truth& truth, int instance, int a, int 
                     shift >= o.still_m || angle_deg >= o.still_deg};
 }
 
-struct Match {
-  int a, b;
-};
-
-// Mutual best descriptor matches among stereo features, with distance, ratio and flow gates.
-std::vector<Match> MatchFeatures(const StereoFrame& fa, const StereoFrame& fb,
-                                 const KeyframePairOptions& o) {
-  auto best_in = [&](const StereoFrame& from, int i, const StereoFrame& to) {
-    int best = -1, best_d = 1 << 30, second_d = 1 << 30;
-    for (int j = 0; j < int(to.features.size()); ++j) {
-      if (!to.features[j].HasStereo()) continue;
-      if ((to.features[j].pixel - from.features[i].pixel).norm() > o.max_flow_px) continue;
-      const int d = HammingDistance(from.features[i].descriptor, to.features[j].descriptor);
-      if (d < best_d)
-        second_d = best_d, best_d = d, best = j;
-      else if (d < second_d)
-        second_d = d;
-    }
-    const bool good = best >= 0 && best_d <= o.max_hamming && best_d < o.ratio * second_d;
-    return good ? best : -1;
-  };
-  std::vector<Match> matches;
-  for (int i = 0; i < int(fa.features.size()); ++i) {
-    if (!fa.features[i].HasStereo()) continue;
-    const int j = best_in(fa, i, fb);
-    if (j >= 0 && best_in(fb, j, fa) == i) matches.push_back({i, j});
-  }
-  return matches;
-}
-
 int InstanceAt(const Image16& instance, const Vec2& pixel) {
   const int x = int(std::floor(pixel.x())), y = int(std::floor(pixel.y()));
   if (x < 0 || y < 0 || x >= instance.width || y >= instance.height) return -1;
@@ -133,8 +104,8 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
   std::map<int, std::vector<double>> separation;  // per mover: ground's residual at its points
   const auto ground = MotionOf(truth, 0, a, b, o);
   std::map<int, std::optional<BodyMotion>> motions{{0, ground}};
-  for (const Match& m : MatchFeatures(fa, fb, o)) {
-    const FrameFeature &p = fa.features[m.a], &q = fb.features[m.b];
+  for (const FeatureMatch& m : MatchFeatures(fa, fb, o.match)) {
+    const FrameFeature &p = fa.features[m.from], &q = fb.features[m.to];
     result.correspondences.push_back(StereoCorrespondence(p.point_cam, p.sigma_z_m, q.point_cam,
                                                           q.sigma_z_m, camera.fx, o.pixel_sigma));
     const Correspondence& c = result.correspondences.back();
@@ -186,10 +157,8 @@ SegmentationCase PairCase(const StereoSequence& sequence, const StereoFrontend& 
 
 std::string KeyframePairOptions::Check() const {
   if (interval < 1 || pairs < 1) return "interval >= 1 and pairs >= 1 expected";
-  if (max_hamming < 0 || !(ratio > 0 && ratio <= 1)) return "max_hamming >= 0, ratio in (0, 1]";
-  if (!(max_flow_px > 0 && pixel_sigma > 0 && truth_chi2 > 0)) {
-    return "max_flow_px, pixel_sigma and truth_chi2 must be > 0";
-  }
+  if (std::string e = match.Check(); !e.empty()) return "match: " + e;
+  if (!(pixel_sigma > 0 && truth_chi2 > 0)) return "pixel_sigma and truth_chi2 must be > 0";
   if (min_body_points < 3) return "min_body_points must be >= 3";
   if (!(observable_sigmas >= 0)) return "observable_sigmas must be >= 0";
   return "";

@@ -1,0 +1,112 @@
+#include "mmvo/frontend/descriptor_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace mmvo {
+namespace {
+
+// A descriptor whose first `bits` bits are set: the distance between two of them is the
+// difference of their bit counts.
+Descriptor Bits(int bits) {
+  Descriptor d{};
+  for (int b = 0; b < bits; ++b) d[b / 64] |= uint64_t{1} << (b % 64);
+  return d;
+}
+
+FrameFeature Feature(double u, double v, int bits, bool stereo = true) {
+  FrameFeature f;
+  f.pixel = Vec2(u, v);
+  f.u_right = stereo ? u - 10 : -1;
+  f.descriptor = Bits(bits);
+  return f;
+}
+
+StereoFrame Frame(std::vector<FrameFeature> features) {
+  StereoFrame frame;
+  frame.features = std::move(features);
+  return frame;
+}
+
+TEST(MatchFeatures, FindsEachFeatureWhereverItIsListed) {
+  // Descriptors 0, 100 and 200 bits apart are unambiguous; the second frame lists them in
+  // another order and a few pixels away.
+  const StereoFrame a =
+      Frame({Feature(100, 100, 0), Feature(200, 100, 100), Feature(300, 100, 200)});
+  const StereoFrame b =
+      Frame({Feature(303, 101, 200), Feature(102, 99, 0), Feature(201, 104, 100)});
+  const std::vector<FeatureMatch> m = MatchFeatures(a, b, {});
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_EQ(m[0].from, 0);
+  EXPECT_EQ(m[0].to, 1);
+  EXPECT_EQ(m[1].from, 1);
+  EXPECT_EQ(m[1].to, 2);
+  EXPECT_EQ(m[2].from, 2);
+  EXPECT_EQ(m[2].to, 0);
+}
+
+TEST(MatchFeatures, DistanceCapRejectsAPoorBestMatch) {
+  const StereoFrame a = Frame({Feature(100, 100, 0)});
+  DescriptorMatchOptions o;
+  o.max_hamming = 50;
+  EXPECT_EQ(MatchFeatures(a, Frame({Feature(100, 100, 50)}), o).size(), 1u) << "50 bits: kept";
+  EXPECT_TRUE(MatchFeatures(a, Frame({Feature(100, 100, 51)}), o).empty()) << "51 bits: cut";
+}
+
+TEST(MatchFeatures, RatioTestRejectsAnAmbiguousMatch) {
+  // Best at 20 bits, second best at 26: 20 < 0.75 * 26 = 19.5 fails, so no match; with the
+  // second at 27 (20 < 20.25) the match is kept.
+  const StereoFrame a = Frame({Feature(100, 100, 0)});
+  EXPECT_TRUE(MatchFeatures(a, Frame({Feature(100, 100, 20), Feature(110, 100, 26)}), {}).empty());
+  const auto kept = MatchFeatures(a, Frame({Feature(100, 100, 20), Feature(110, 100, 27)}), {});
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].to, 0);
+}
+
+TEST(MatchFeatures, FlowGateIgnoresCandidatesTooFarAway) {
+  const StereoFrame a = Frame({Feature(100, 100, 0)});
+  DescriptorMatchOptions o;
+  o.max_flow_px = 60;
+  EXPECT_EQ(MatchFeatures(a, Frame({Feature(160, 100, 0)}), o).size(), 1u) << "60 px: inside";
+  EXPECT_TRUE(MatchFeatures(a, Frame({Feature(160.5, 100, 0)}), o).empty()) << "60.5 px";
+  // A far identical descriptor neither matches nor spoils the ratio test of a near one.
+  const auto near = MatchFeatures(a, Frame({Feature(300, 100, 0), Feature(105, 100, 10)}), o);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_EQ(near[0].to, 1);
+}
+
+TEST(MatchFeatures, OnlyStereoFeaturesTakePart) {
+  const StereoFrame a = Frame({Feature(100, 100, 0, false), Feature(200, 100, 100)});
+  const StereoFrame b = Frame({Feature(100, 100, 0), Feature(200, 100, 100, false)});
+  EXPECT_TRUE(MatchFeatures(a, b, {}).empty());
+}
+
+TEST(MatchFeatures, MatchesMustBeMutual) {
+  // a0's best in b is b0 (10 bits), but b0's best in a is a1 (2 bits): no pair for a0; a1-b0
+  // is mutual.
+  const StereoFrame a = Frame({Feature(100, 100, 0), Feature(110, 100, 12)});
+  const StereoFrame b = Frame({Feature(105, 100, 10), Feature(300, 100, 0)});
+  DescriptorMatchOptions o;
+  o.ratio = 1.0;
+  const auto m = MatchFeatures(a, b, o);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].from, 1);
+  EXPECT_EQ(m[0].to, 0);
+}
+
+TEST(MatchFeatures, InvalidOptionsThrow) {
+  const StereoFrame a = Frame({Feature(100, 100, 0)});
+  for (auto set : {+[](DescriptorMatchOptions& o) { o.max_hamming = -1; },
+                   +[](DescriptorMatchOptions& o) { o.ratio = 0; },
+                   +[](DescriptorMatchOptions& o) { o.ratio = 1.5; },
+                   +[](DescriptorMatchOptions& o) { o.max_flow_px = 0; }}) {
+    DescriptorMatchOptions o;
+    set(o);
+    EXPECT_FALSE(o.Check().empty());
+    EXPECT_THROW(MatchFeatures(a, a, o), std::invalid_argument);
+  }
+}
+
+}  // namespace
+}  // namespace mmvo
