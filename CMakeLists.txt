@@ -8,7 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# No -march=native by default (DESIGN.md section 9): binaries must run on any x86-64 CI machine.
+# No -march=native by default (docs/architecture.md, 'Targets'): binaries run on any x86-64 CPU.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # OpenCV 4.6 headers mix enum types, which C++20 warns about on every include.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-enum-enum-conversion)

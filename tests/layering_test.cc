@@ -1,5 +1,5 @@
-// DESIGN.md section 3: nothing in mmvo/ includes the simulator, and ground-truth paths are named
-// only in mmvo/io and mmvo/eval. Scans the sources, so a violation fails the build's tests.
+// The firewall of docs/architecture.md: nothing in mmvo/ includes the simulator, and ground-truth
+// paths are named only in mmvo/io and mmvo/eval. Scans the sources, so a violation fails tests.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,5 +1,5 @@
-// `mmvo eval DATASET ESTIMATE`: reads the ground truth of a dataset folder (DESIGN.md section 5)
-// and an estimate folder (section 6) and computes the metrics of section 7 (docs/metrics.md):
+// `mmvo eval DATASET ESTIMATE`: reads the ground truth of a dataset folder and an estimate folder
+// (docs/formats.md) and computes the metrics of docs/metrics.md:
 // the robot (gt/cam0.tum against cam0.tum), the segmentation (labels/ against gt/instance_0/),
 // and every object whose label the segmentation matched to a ground-truth mover
 // (objects/<label>.tum against gt/objects/<id>.tum).

@@ -1,5 +1,5 @@
 // Accuracy of one estimated object trajectory (world_from_object of a motion label) against the
-// ground-truth mover it was matched to (DESIGN.md section 7). The estimated object frame may
+// ground-truth mover it was matched to (docs/metrics.md). The estimated object frame may
 // differ from the box's (origin anywhere on the object, axes arbitrary), so:
 // - position is compared as is (the estimate's origin against the box centre: the paper's
 //   coordinate conversion puts it at the centroid of the object's points);

@@ -1,4 +1,4 @@
-// Accuracy of an estimated trajectory against ground truth, as DESIGN.md section 7 and the
+// Accuracy of an estimated trajectory against ground truth, as docs/metrics.md and the
 // field's tools (evo) define it: origin-aligned position and rotation RMSE (evo_ape
 // --align_origin), SE(3) Umeyama-aligned ATE (evo_ape --align), RPE per frame (evo_rpe
 // --delta 1 --delta_unit f), end-point drift in % of the distance travelled, and coverage.

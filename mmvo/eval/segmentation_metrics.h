@@ -1,5 +1,5 @@
 // Segmentation quality of the per-feature motion labels against the ground-truth instance ids
-// under the features (DESIGN.md section 7).
+// under the features (docs/metrics.md, section 'Segmentation').
 #pragma once
 
 #include <map>

@@ -1,4 +1,4 @@
-// Pinhole camera and rectified stereo rig (DESIGN.md section 4: optical frame x right, y down,
+// Pinhole camera and rectified stereo rig (docs/frames.md: optical frame x right, y down,
 // z forward; the right camera sits at +baseline along x of the left one).
 #pragma once
 

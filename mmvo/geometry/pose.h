@@ -1,4 +1,4 @@
-// Rigid transforms and the naming rule of DESIGN.md section 4: a pose `a_from_b` maps a point
+// Rigid transforms and the naming rule of docs/frames.md: a pose `a_from_b` maps a point
 // expressed in frame b into frame a (x_a = a_from_b * x_b).
 #pragma once
 

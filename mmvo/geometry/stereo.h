@@ -1,4 +1,4 @@
-// Triangulation for a rectified stereo pair (DESIGN.md section 4: the right camera at
+// Triangulation for a rectified stereo pair (docs/frames.md: the right camera at
 // +baseline along x), with the depth uncertainty a disparity error produces.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The estimate folder of DESIGN.md section 6, as `mmvo run` writes it and `mmvo eval` reads it:
+// The estimate folder (docs/formats.md), as `mmvo run` writes it and `mmvo eval` reads it:
 // cam0.tum (world_from_cam0), objects/<label>.tum (world_from_object per motion label) and
 // labels/%06d.txt (one feature per line: `u v label`, 0 = static; `#` comments allowed).
 #pragma once

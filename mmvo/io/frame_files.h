@@ -1,5 +1,5 @@
 // Per-frame file names of the dataset and estimate folders: %06d plus an extension
-// (DESIGN.md sections 5 and 6), in one place.
+// (docs/formats.md), in one place.
 #pragma once
 
 #include <cstdio>

@@ -1,6 +1,6 @@
 // Classic stereo VO over a whole sequence (`mmvo run --mode classic`): one StereoOdometry for
-// the whole image, every feature labelled 0 (static). Writes the estimate folder of DESIGN.md
-// section 6 atomically, and measures the time of every stage.
+// the whole image, every feature labelled 0 (static). Writes the estimate folder
+// (docs/formats.md, section 'Estimate folder') atomically, and measures the time of every stage.
 #pragma once
 
 #include <filesystem>

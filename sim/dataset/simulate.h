@@ -1,4 +1,4 @@
-// `mmvo simulate`: scenario -> dataset folder (DESIGN.md section 5), written atomically.
+// `mmvo simulate`: scenario -> dataset folder (docs/formats.md), written atomically.
 #pragma once
 
 #include <cstdint>

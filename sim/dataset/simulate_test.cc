@@ -1,5 +1,5 @@
 // Dataset writing: byte-identical output for any thread count, nothing left behind on failure,
-// the files of DESIGN.md section 5 present and consistent.
+// the files of docs/formats.md, section 'Dataset folder', present and consistent.
 #include "sim/dataset/simulate.h"
 
 #include <gtest/gtest.h>

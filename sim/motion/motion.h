@@ -1,4 +1,4 @@
-// Every motion in the simulator is a smooth pose(t) behind one interface (DESIGN.md section 9).
+// Every motion in the simulator is a smooth pose(t) behind one interface (docs/architecture.md).
 #pragma once
 
 #include <memory>
