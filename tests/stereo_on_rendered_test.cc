@@ -71,8 +71,8 @@ TEST(StereoOnRendered, DisparityAgainstGroundTruthDepth) {
 }
 
 // Sub-pixel bias by the fractional part of the true disparity ("pixel locking"): the median
-// signed error of each tenth of a pixel. The equiangular fit keeps it within +-0.05 px; the
-// parabola fit it replaced gave about +-0.1 px.
+// signed error of each tenth of a pixel. The equiangular fit keeps it within +-0.05 px; a
+// parabola fit gives about +-0.1 px (SAD rises linearly from its minimum).
 TEST(StereoOnRendered, NoPixelLocking) {
   std::vector<std::vector<double>> bins(10);
   for (const auto& [truth, error] : RenderedErrors().signed_by_truth) {

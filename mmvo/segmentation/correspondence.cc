@@ -89,10 +89,10 @@ bool Isotropic(std::span<const Correspondence> correspondences, std::span<const 
 }
 
 // Most fits settle in 3-4 steps; a small, far cluster (along-ray sigma 23 times the across one)
-// may take up to 10. Two steps (the count until 2026-12-16) left such a cluster's fit 0.4-0.5
-// sigma from the fixed point's predictions at its points (sequence V, 80-85 and 214-219).
-// Points of several bodies (a mixed small cluster, outliers) may never settle: they stop
-// here, with a fit that explains few of them either way.
+// may take up to 10. After two steps such a fit is still 0.4-0.5 sigma from the fixed point at
+// its points (sequence V, pairs 80-85 and 214-219), which moves small boxes towards the ground
+// and into its merge. Points of several bodies (a mixed small cluster, outliers) may never
+// settle: they stop here, with a fit that explains few of them either way.
 constexpr int kMaxRefineSteps = 10;
 
 // One Gauss-Newton step on the summed NormalisedResidual2 (left perturbation: rotation,
@@ -129,10 +129,10 @@ bool GaussNewtonStep(std::span<const Correspondence> correspondences, std::span<
 // Gauss-Newton steps until one moves the fit by less than `tolerance_chi2` or after
 // `max_steps`. The fixed point is self-consistent: the least-squares fit under the
 // information at its own rotation. The steps ignore how the information turns with the
-// rotation, so a step can raise the summed NormalisedResidual2; undoing such steps made the
-// segmentation worse (sequence V, 4 seeds: 1.89-1.96 % against 1.84 %). On V's key-frame
-// pairs the fixed point lies 0.32 sigma from the movers' true motions (median at their
-// points), the weighted Kabsch start 0.75 sigma.
+// rotation, so a step can raise the summed NormalisedResidual2; such steps are kept, because
+// undoing them stops early on the mixed clusters that model selection compares and made the
+// segmentation worse (docs/notes/2026-12-segmentation-tuning.md). The fixed point is more than
+// twice as close to the true motions as the weighted Kabsch start (docs/segmentation.md).
 void RefineAnisotropic(std::span<const Correspondence> correspondences,
                        std::span<const int> indices, int max_steps, double tolerance_chi2,
                        Pose3* to_from_from) {

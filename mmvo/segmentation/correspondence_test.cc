@@ -81,8 +81,8 @@ FarPatch MakeFarPatch() {
   return patch;
 }
 
-// The weighted Kabsch start is far from the fit here. Two Gauss-Newton steps (the old fixed
-// count) leave a large next step; the fit must be the fixed point.
+// The weighted Kabsch start is far from the fit here, and two Gauss-Newton steps still leave a
+// large next step: a fixed small step count is not enough, the fit must be the fixed point.
 TEST(FitRigidMotion, ConvergesOnASmallFarPatch) {
   const FarPatch patch = MakeFarPatch();
   Pose3 fit;

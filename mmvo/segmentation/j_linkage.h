@@ -13,7 +13,8 @@
 
 namespace mmvo {
 
-// Defaults: the best of the settings tried on the benchmark (docs/segmentation.md).
+// Defaults: the best of the settings tried on the benchmark
+// (docs/notes/2026-12-segmentation-tuning.md).
 struct JLinkageOptions {
   HypothesisSamplingOptions sampling{.neighbours = 40, .weighted_fit = true};
   int hypotheses = 1000;       // hypotheses sampled [count]

@@ -14,13 +14,15 @@
 
 namespace mmvo {
 
-// Defaults: the best of the settings tried on the benchmark (docs/segmentation.md).
+// Defaults: the best of the settings tried on the benchmark
+// (docs/notes/2026-12-segmentation-tuning.md).
 struct TLinkageOptions {
   HypothesisSamplingOptions sampling{.neighbours = 40, .weighted_fit = true};  // J-Linkage's
   static constexpr int kMaxHypotheses = 100000;
   int hypotheses = 1000;      // hypotheses sampled; the votes take points x this floats [count]
   double tau = 1.2;           // preference decay: exp(-r / tau), votes end at 5 tau; the best
-                              // of 0.5-2 on the benchmark (docs/segmentation.md) [sigma units]
+                              // of 0.5-2 on the benchmark [sigma units]
+                              // (docs/notes/2026-12-segmentation-tuning.md)
   int min_points = 6;         // smallest cluster kept as a motion [points]
   uint32_t seed = 1;          // seed of the hypothesis sampling [-]
   std::string Check() const;  // empty when valid

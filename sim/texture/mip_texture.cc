@@ -100,7 +100,7 @@ float MipTexture::Sample(float u_m, float v_m, float footprint_m) const {
   const int l = int(lod);
   // "Brilinear" filtering: blend the two levels only over the middle half of each octave of
   // footprint and use one level elsewhere. Still continuous in the footprint and band-limited,
-  // at about half the lookups of full trilinear, which was the renderer's largest cost per ray.
+  // at about half the lookups of full trilinear: texture lookups are the renderer's largest cost.
   const float t = std::clamp((lod - float(l)) * 2.0f - 0.5f, 0.0f, 1.0f);
   if (t == 0.0f) return Bilinear(levels_[l], u_m, v_m);
   if (t == 1.0f) return Bilinear(levels_[l + 1], u_m, v_m);
