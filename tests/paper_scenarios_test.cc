@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <opencv2/features2d.hpp>
 
-#include "sim/dataset/frame_source.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/source/frame_source.h"
 
 namespace sim {
 namespace {

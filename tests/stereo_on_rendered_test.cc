@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "mmvo/frontend/stereo_matcher.h"
-#include "sim/dataset/frame_source.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/source/frame_source.h"
 
 namespace {
 

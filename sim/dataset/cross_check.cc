@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/dataset/frame_source.h"
 #include "sim/dataset/simulate.h"
+#include "sim/source/frame_source.h"
 
 namespace sim {
 

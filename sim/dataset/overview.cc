@@ -6,10 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/dataset/frame_source.h"
 #include "sim/dataset/simulate.h"
 #include "sim/raster/gl_draw.h"
 #include "sim/raster/osmesa_view.h"
+#include "sim/source/frame_source.h"
 
 namespace sim {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "mmvo/io/image.h"
-#include "sim/dataset/frame_source.h"
 #include "sim/scenario/scenario.h"
+#include "sim/source/frame_source.h"
 
 namespace sim {
 

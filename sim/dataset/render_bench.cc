@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "sim/dataset/frame_source.h"
+#include "sim/source/frame_source.h"
 
 namespace sim {
 namespace {

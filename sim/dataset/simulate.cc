@@ -11,10 +11,10 @@
 #include "mmvo/io/atomic_dir.h"
 #include "mmvo/io/frame_files.h"
 #include "sim/dataset/dataset_writer.h"
-#include "sim/dataset/frame_source.h"
 #include "sim/dataset/lidar_writer.h"
 #include "sim/dataset/occupancy_map.h"
 #include "sim/dataset/overview.h"
+#include "sim/source/frame_source.h"
 
 namespace sim {
 

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "mmvo/io/trajectory.h"
-#include "sim/dataset/frame_source.h"
 #include "sim/dataset/occupancy_map.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/source/frame_source.h"
 #include "sim/testing/test_scenarios.h"
 
 namespace sim {

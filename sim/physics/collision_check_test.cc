@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/dataset/frame_source.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/source/frame_source.h"
 #include "sim/testing/test_scenarios.h"
 #include "sim/world/world.h"
 

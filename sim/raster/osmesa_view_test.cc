@@ -1,14 +1,12 @@
-// The OSMesa rasteriser against analytic answers (walls of a straight corridor, a box's id),
-// and against the Embree ray caster on the same hand-built view.
+// The OSMesa rasteriser against analytic answers: the projection matrix, and the walls of a
+// straight corridor (the cross-check against Embree is tested in sim/dataset).
 #include "sim/raster/osmesa_view.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/dataset/cross_check.h"
-#include "sim/dataset/frame_source.h"
-#include "sim/dataset/overview.h"
+#include "sim/source/frame_source.h"
 #include "sim/testing/test_scenarios.h"
 
 namespace sim {
@@ -74,61 +72,6 @@ TEST(OsmesaView, DepthOfCorridorWallsWithin1mm) {
   }
   EXPECT_GT(checked, 20000);
   EXPECT_LT(worst, 0.001) << "worst depth error [m]";
-}
-
-TEST(OsmesaView, AgreesWithEmbreeOnABoxInTheCorridor) {
-  Scenario s = testing::StraightCorridor(10.0, 2.0, 2.7, 5.0);
-  testing::AddStaticBox(s, 7, Vec2(7.0, 0.3), Vec3(0.6, 0.5, 0.9), 0.4);
-  FrameSource source(s, true);
-  const mmvo::PinholeCamera camera = source.rig().left;
-  OsmesaView view(source.world(), {7}, camera.width, camera.height);
-  const FrameTruth truth = source.Truth(0);
-  const RasterTruth raster = view.Render(camera, truth.world_from_cam0, truth.world_from_objects);
-  const ViewAgreement a = CompareViews(source.Render(0), raster);
-  int box = 0;
-  for (uint16_t id : raster.instance.pixels) box += id == 7;
-  ASSERT_GT(box, 2000) << "the box must be in view";
-  EXPECT_GE(a.AgreeingShare(), 0.995)
-      << a.agreeing_pixels << " of " << a.surface_pixels << " pixels agree";
-  EXPECT_LT(a.median_depth_difference_mm, 1.0) << "median depth difference [mm]";
-  std::printf(
-      "corridor with a box: %.3f %% of %d surface pixels agree, median depth difference "
-      "%.3f mm\n",
-      100 * a.AgreeingShare(), a.surface_pixels, a.median_depth_difference_mm);
-}
-
-TEST(CompareViews, AHalfPixelShiftOfThePrincipalPointIsCaught) {
-  Scenario s = testing::StraightCorridor(10.0, 2.0, 2.7, 5.0);
-  testing::AddStaticBox(s, 7, Vec2(7.0, 0.3), Vec3(0.6, 0.5, 0.9), 0.4);
-  FrameSource source(s, true);
-  mmvo::PinholeCamera camera = source.rig().left;
-  camera.cy += 0.5;  // a convention slip: pixel corners taken for centres
-  OsmesaView view(source.world(), {7}, camera.width, camera.height);
-  const FrameTruth truth = source.Truth(0);
-  const ViewAgreement a = CompareViews(
-      source.Render(0), view.Render(camera, truth.world_from_cam0, truth.world_from_objects));
-  // The paper test's strict bound: at most 0.01 % of the pixels disagree.
-  EXPECT_GT(a.surface_pixels - a.agreeing_pixels, 0.0001 * a.surface_pixels)
-      << "the cross-check must see half a pixel";
-  std::printf("principal point 0.5 px off: %d pixels disagree, median depth difference %.2f mm\n",
-              a.surface_pixels - a.agreeing_pixels, a.median_depth_difference_mm);
-}
-
-TEST(Overview, FloorBoxRobotAndMarginWhereThePlanPutsThem) {
-  Scenario s = testing::StraightCorridor(10.0, 2.0, 2.7, 5.0);
-  testing::AddStaticBox(s, 7, Vec2(7.5, 0.4), Vec3(0.6, 0.5, 0.9), 0.0);
-  s.duration_s = 0.2;
-  const mmvo::ImageRgb image = RenderOverview(s);  // 40 px/m, 1 m margin
-  ASSERT_EQ(image.width, 480);                     // (10 + 2) m
-  ASSERT_EQ(image.height, 160);                    // (2 + 2) m
-  auto at = [&](double x, double y) {              // world point to pixel, +y up
-    return image.pixels[size_t(int((2.0 - y) * 40)) * image.width + size_t(int((x + 1) * 40))];
-  };
-  EXPECT_EQ(at(2.0, -0.5), (mmvo::Rgb8{0xE6, 0xE6, 0xE6})) << "floor";
-  EXPECT_EQ(at(2.0, 1.6), (mmvo::Rgb8{0xFF, 0xFF, 0xFF})) << "outside the walls";
-  EXPECT_EQ(at(7.5, 0.4), (mmvo::Rgb8{0xE1, 0x57, 0x59})) << "the first mover's colour";
-  EXPECT_EQ(at(5.05, 0.0), (mmvo::Rgb8{0x20, 0xA0, 0x40})) << "the robot at the start";
-  EXPECT_EQ(at(2.0, 1.0 + 0.01), (mmvo::Rgb8{0x30, 0x30, 0x30})) << "the wall line";
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "sim/dataset/frame_source.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/source/frame_source.h"
 #include "sim/testing/test_scenarios.h"
 
 namespace sim {

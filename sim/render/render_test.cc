@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/dataset/frame_source.h"
+#include "sim/source/frame_source.h"
 #include "sim/testing/test_scenarios.h"
 
 namespace sim {

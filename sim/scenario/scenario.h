@@ -10,21 +10,13 @@
 #include <vector>
 
 #include "mmvo/geometry/pose.h"
+#include "sim/texture/texture_spec.h"
 
 namespace sim {
 
 using mmvo::Pose3;
 using mmvo::Vec2;
 using mmvo::Vec3;
-
-// A procedural texture by name (see sim/texture/texture.h for the list) and seed.
-struct TextureSpec {
-  std::string name = "plaster";  // texture generator
-  uint64_t seed = 1;             // generator seed
-  double scale = 1.0;            // feature size multiplier (2 = features twice as large)
-  double contrast = 1.0;         // multiplies the deviation from the mean albedo
-  double albedo = 0.0;           // mean albedo in (0, 1]; 0 = the generator's own default
-};
 
 // A corridor: walls either side of a centre-line polyline (L and S shapes are straight segments
 // joined at corners). The ends are closed by end walls unless they open into an open area.

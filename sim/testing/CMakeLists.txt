@@ -1,1 +1,1 @@
-mmvo_library(sim_testing SOURCES test_scenarios.cc DEPS mmvo_geometry)
+mmvo_library(sim_testing SOURCES test_scenarios.cc DEPS sim_scenario)

@@ -1,7 +1,7 @@
 mmvo_library(sim_texture
   SOURCES texture.cc mip_texture.cc canvas.cc print_primitives.cc generators_surfaces.cc
           generators_print.cc noise.cc
-  DEPS mmvo_geometry Eigen3::Eigen TBB::tbb)
+  DEPS Eigen3::Eigen TBB::tbb)
 mmvo_test(texture_test SOURCES texture_test.cc DEPS sim_texture opencv_core opencv_features2d
   LABELS unit)
 

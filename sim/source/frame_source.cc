@@ -1,4 +1,4 @@
-#include "sim/dataset/frame_source.h"
+#include "sim/source/frame_source.h"
 
 #include <stdexcept>
 

@@ -5,9 +5,11 @@
 
 #include <memory>
 
+#include "mmvo/geometry/camera.h"
 #include "sim/motion/motion.h"
 #include "sim/render/lidar.h"
 #include "sim/render/stereo_renderer.h"
+#include "sim/scenario/scenario.h"
 #include "sim/world/world.h"
 
 namespace sim {
