@@ -8,13 +8,19 @@
 
 namespace mmvo {
 
+// Inside mmvo (and the simulator) pixel (i, j) covers [i, i+1) x [j, j+1) and has its centre at
+// (i + 0.5, j + 0.5): the continuous convention of a ray tracer. Files for outside tools
+// (calib.txt, orbslam2.yaml) and OpenCV put that centre at integer (i, j). A pixel coordinate
+// or principal point converts as continuous = opencv + kContinuousFromOpenCvPx.
+constexpr double kContinuousFromOpenCvPx = 0.5;
+
 struct PinholeCamera {
   int width = 672;    // image width [px]
   int height = 376;   // image height [px]
   double fx = 350.0;  // focal length along x [px]
   double fy = 350.0;  // focal length along y [px]
-  double cx = 336.0;  // principal point x [px], pixel centres at integer + 0.5 convention below
-  double cy = 188.0;  // principal point y [px]
+  double cx = 336.0;  // principal point x [px], continuous convention (pixel centres at +0.5)
+  double cy = 188.0;  // principal point y [px], continuous convention
 
   // Pixel coordinates (u, v) of a point in the optical frame; pixel (i, j) covers
   // [i, i+1) x [j, j+1), so its centre is at (i + 0.5, j + 0.5).

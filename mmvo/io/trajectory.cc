@@ -96,10 +96,11 @@ void WriteTimes(const std::filesystem::path& path, const std::vector<double>& ti
 void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig) {
   std::ofstream out = OpenForWriting(path);
   const PinholeCamera& c = rig.left;
+  const double cx = c.cx - kContinuousFromOpenCvPx, cy = c.cy - kContinuousFromOpenCvPx;
   for (int i = 0; i < 2; ++i) {
     const double tx = i == 0 ? 0.0 : -c.fx * rig.baseline_m;
     out << 'P' << i << ':';
-    for (double v : {c.fx, 0.0, c.cx, tx, 0.0, c.fy, c.cy, 0.0, 0.0, 0.0, 1.0, 0.0}) {
+    for (double v : {c.fx, 0.0, cx, tx, 0.0, c.fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0}) {
       out << ' ' << std::scientific << std::setprecision(12) << v;
     }
     out << '\n';
@@ -183,7 +184,12 @@ StereoRig ReadKittiCalib(const std::filesystem::path& path, int image_width, int
     throw InputError(path.string() + ": P0 and P1 are not a rectified pair (fx, cx differ)");
   }
   StereoRig rig;
-  rig.left = PinholeCamera{image_width, image_height, p[0][0], p[0][5], p[0][2], p[0][6]};
+  rig.left = PinholeCamera{image_width,
+                           image_height,
+                           p[0][0],
+                           p[0][5],
+                           p[0][2] + kContinuousFromOpenCvPx,
+                           p[0][6] + kContinuousFromOpenCvPx};
   rig.baseline_m = -p[1][3] / p[1][0];
   return rig;
 }

@@ -23,7 +23,9 @@ Trajectory ReadTum(const std::filesystem::path& path);
 
 void WriteKittiPoses(const std::filesystem::path& path, const std::vector<Pose3>& poses);
 void WriteTimes(const std::filesystem::path& path, const std::vector<double>& times_s);
-// KITTI calib.txt: P0 (left) and P1 (right) 3x4 with P1[0][3] = -fx * baseline.
+// KITTI calib.txt: P0 (left) and P1 (right) 3x4 with P1[0][3] = -fx * baseline, the
+// principal point in the OpenCV/KITTI pixel convention (pixel centres at integers): the rig's
+// continuous cx, cy minus kContinuousFromOpenCvPx.
 void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig);
 
 // Readers of the same files; each throws InputError naming the file and line for a line of the
@@ -31,7 +33,8 @@ void WriteKittiCalib(const std::filesystem::path& path, const StereoRig& rig);
 // decreasing; calib: `P0:` and `P1:` rows of 12 numbers, rectified: same intrinsics).
 std::vector<Pose3> ReadKittiPoses(const std::filesystem::path& path);
 std::vector<double> ReadTimes(const std::filesystem::path& path);
-// image_width/height are not in calib.txt; the rig gets them from the caller.
+// image_width/height are not in calib.txt; the rig gets them from the caller. The principal
+// point is read in the OpenCV/KITTI convention and returned in mmvo's continuous one.
 StereoRig ReadKittiCalib(const std::filesystem::path& path, int image_width, int image_height);
 
 }  // namespace mmvo

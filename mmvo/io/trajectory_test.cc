@@ -68,6 +68,25 @@ TEST(Kitti, CalibHasNegativeFxBaseline) {
   EXPECT_NEAR(p[3], -rig.left.fx * rig.baseline_m, 1e-9);
 }
 
+// calib.txt speaks the OpenCV/KITTI pixel convention (pixel centres at integers): the
+// default rig's continuous principal point (336, 188), the centre of a 672 x 376 image, is
+// written as (335.5, 187.5), and a KITTI file's (335.5, 187.5) is read back as (336, 188).
+TEST(Kitti, CalibPrincipalPointIsInTheOpenCvConvention) {
+  StereoRig rig;
+  const fs::path path = fs::temp_directory_path() / "mmvo_calib_convention.txt";
+  WriteKittiCalib(path, rig);
+  const std::string text = Slurp(path);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "P0: 3.500000000000e+02 0.000000000000e+00 3.355000000000e+02 0.000000000000e+00 "
+            "0.000000000000e+00 3.500000000000e+02 1.875000000000e+02 0.000000000000e+00 "
+            "0.000000000000e+00 0.000000000000e+00 1.000000000000e+00 0.000000000000e+00");
+  std::ofstream(path) << "P0: 350 0 335.5 0 0 350 187.5 0 0 0 1 0\n"
+                      << "P1: 350 0 335.5 -42 0 350 187.5 0 0 0 1 0\n";
+  const StereoRig read = ReadKittiCalib(path, 672, 376);
+  EXPECT_EQ(read.left.cx, 336.0);
+  EXPECT_EQ(read.left.cy, 188.0);
+}
+
 TEST(Kitti, PosesTimesAndCalibRoundTrip) {
   const fs::path dir = fs::temp_directory_path();
   const std::vector<Pose3> poses = {PlanarPose(0, 0, 0, 0), PlanarPose(1, 2, 0.3, 0.5)};
@@ -83,7 +102,8 @@ TEST(Kitti, PosesTimesAndCalibRoundTrip) {
   const StereoRig read = ReadKittiCalib(dir / "mmvo_calib.txt", 672, 376);
   EXPECT_NEAR(read.baseline_m, 0.12, 1e-9);
   EXPECT_NEAR(read.left.fx, rig.left.fx, 1e-9);
-  EXPECT_NEAR(read.left.cy, rig.left.cy, 1e-9);
+  EXPECT_EQ(read.left.cx, rig.left.cx) << "exact: the half-pixel shift is exact in binary";
+  EXPECT_EQ(read.left.cy, rig.left.cy);
 }
 
 TEST(Kitti, MalformedFilesNameFileAndLine) {

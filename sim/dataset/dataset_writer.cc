@@ -36,13 +36,16 @@ std::string ObjectsYaml(const Scenario& scenario) {
   return std::string(out.c_str()) + "\n";
 }
 
-// Settings in the layout of ORB-SLAM2's stereo examples (OpenCV FileStorage YAML).
+// Settings in the layout of ORB-SLAM2's stereo examples (OpenCV FileStorage YAML), the
+// principal point in OpenCV's pixel convention.
 std::string OrbSlamSettings(const Scenario& scenario, const mmvo::StereoRig& rig) {
   const mmvo::PinholeCamera& c = rig.left;
   std::ostringstream s;
   s << std::setprecision(10) << "%YAML:1.0\n"
-    << "Camera.fx: " << c.fx << "\nCamera.fy: " << c.fy << "\nCamera.cx: " << c.cx
-    << "\nCamera.cy: " << c.cy << "\nCamera.k1: 0.0\nCamera.k2: 0.0\nCamera.p1: 0.0\n"
+    << "Camera.fx: " << c.fx << "\nCamera.fy: " << c.fy
+    << "\nCamera.cx: " << c.cx - mmvo::kContinuousFromOpenCvPx
+    << "\nCamera.cy: " << c.cy - mmvo::kContinuousFromOpenCvPx
+    << "\nCamera.k1: 0.0\nCamera.k2: 0.0\nCamera.p1: 0.0\n"
     << "Camera.p2: 0.0\nCamera.width: " << c.width << "\nCamera.height: " << c.height
     << "\nCamera.fps: " << scenario.camera.fps << "\nCamera.bf: " << c.fx * rig.baseline_m
     << "\nCamera.RGB: 1\nThDepth: 35.0\n"
