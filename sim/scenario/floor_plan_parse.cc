@@ -1,26 +1,14 @@
-// Reading of the floor_plan section: corridors, open areas, props, skirting and lighting.
+// The floor_plan section: the field tables of corridors, open areas, props and the floor plan,
+// and the checks that need more than one key (unique corridor names, props that refer to a
+// corridor and fit in it, at least one corridor or open area).
 #include <algorithm>
 #include <optional>
 
-#include "sim/scenario/scenario_parse.h"
+#include "sim/scenario/scenario_fields.h"
 #include "sim/scenario/scenario_schema.h"
-#include "sim/texture/texture.h"
 
 namespace sim::internal {
 namespace {
-
-std::string OneOf(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
-// A name that is not empty, for things other entries refer to.
-std::string ReadName(const Value& value) {
-  const std::string name = value.String();
-  if (name.empty()) value.Expected("a non-empty name");
-  return name;
-}
 
 double PolylineLength(const std::vector<Vec2>& points) {
   double length = 0;
@@ -28,40 +16,26 @@ double PolylineLength(const std::vector<Vec2>& points) {
   return length;
 }
 
+const NameTable<int>& SideNames() {
+  static const NameTable<int> table = {{"left", +1}, {"right", -1}};
+  return table;
+}
+
 Corridor ReadCorridor(const Value& value, const std::vector<Corridor>& previous) {
-  MapReader map(value, keys::kCorridor);
+  const MapReader map(value, KeysOf(CorridorFields()));
   Corridor corridor;
   corridor.where = value.where();
   const Value name = map.Get("name");
-  corridor.name = ReadName(name);
+  corridor.name = name.String();
+  if (corridor.name.empty()) name.Expected("a non-empty name");
   for (const Corridor& other : previous) {
     if (other.name == corridor.name) {
       name.Fail("expected a name not used by another corridor, got '" + corridor.name +
                 "' again (first at " + other.where + ")");
     }
   }
-  corridor.centre_line = map.Get("centre_line").Polyline(2);
-  map.Number("width_m", &corridor.width_m, Range::Positive());
-  map.Number("height_m", &corridor.height_m, Range::Positive());
-  ReadTextureKey(map, "wall", &corridor.wall);
-  ReadTextureKey(map, "floor", &corridor.floor);
-  ReadTextureKey(map, "ceiling", &corridor.ceiling);
+  ReadFields(map, CorridorFields(), &corridor);
   return corridor;
-}
-
-OpenArea ReadOpenArea(const Value& value) {
-  MapReader map(value, keys::kOpenArea);
-  OpenArea area;
-  map.String("name", &area.name);
-  map.Point2("centre", &area.centre);
-  if (const std::optional<Value> size = map.Find("size"))
-    area.size = size->Point2(Range::Positive());
-  map.Degrees("yaw_deg", &area.yaw_rad);
-  map.Number("height_m", &area.height_m, Range::Positive());
-  ReadTextureKey(map, "wall", &area.wall);
-  ReadTextureKey(map, "floor", &area.floor);
-  ReadTextureKey(map, "ceiling", &area.ceiling);
-  return area;
 }
 
 const Corridor& FindCorridor(const Value& value, const std::vector<Corridor>& corridors) {
@@ -106,109 +80,139 @@ void CheckPropFits(const MapReader& map, const Prop& prop, const Corridor& corri
 }
 
 Prop ReadProp(const Value& value, const std::vector<Corridor>& corridors) {
-  MapReader map(value, keys::kProp);
+  const MapReader map(value, KeysOf(PropFields()));
   const Prop::Type type = map.Get("type").Enum(PropTypeNames(), "a prop type");
-  const Value corridor_value = map.Get("corridor");
-  const Corridor& corridor = FindCorridor(corridor_value, corridors);
+  const Corridor& corridor = FindCorridor(map.Get("corridor"), corridors);
   // Type defaults first, then whatever the file says.
   Prop prop = PropDefaults(type, corridor.height_m);
   prop.where = value.where();
   prop.corridor = corridor.name;
-  if (const std::optional<Value> side = map.Find("side")) {
-    prop.side = side->Enum(NameTable<int>{{"left", +1}, {"right", -1}}, "a wall side");
-  }
-  map.Number("at_m", &prop.at_m, Range::NonNegative());
-  map.Number("every_m", &prop.every_m, Range::NonNegative());
-  map.Number("until_m", &prop.until_m);
-  map.Number("width_m", &prop.width_m, Range::Positive());
-  map.Number("height_m", &prop.height_m, Range::Positive());
-  if (!map.Number("elevation_m", &prop.elevation_m, Range::NonNegative()) && StandsOnFloor(type)) {
-    prop.elevation_m = prop.height_m / 2;
-  }
-  map.Number("depth_m", &prop.depth_m, Range::Positive());
-  ReadTextureKey(map, "texture", &prop.texture);
+  ReadFields(map, PropFields(), &prop);
+  if (!map.Has("elevation_m") && StandsOnFloor(type)) prop.elevation_m = prop.height_m / 2;
   CheckPropFits(map, prop, corridor);
   return prop;
 }
 
-Skirting ReadSkirting(const Value& value) {
-  MapReader map(value, keys::kSkirting);
-  Skirting skirting;
-  map.Bool("enabled", &skirting.enabled);
-  map.Number("height_m", &skirting.height_m, Range::Positive());
-  map.Number("depth_m", &skirting.depth_m, Range::Positive());
-  ReadTextureKey(map, "texture", &skirting.texture);
-  return skirting;
-}
-
-Lighting ReadLighting(const Value& value) {
-  MapReader map(value, keys::kLighting);
-  Lighting lighting;
-  map.Number("spacing_m", &lighting.spacing_m, Range::Positive());
-  map.Number("panel_size_m", &lighting.panel_size_m, Range::Positive());
-  map.Number("intensity", &lighting.intensity, Range::NonNegative());
-  map.Number("ambient", &lighting.ambient, Range::Closed(0, 1));
-  if (lighting.panel_size_m > lighting.spacing_m) {
-    map.At("panel_size_m")
-        .Fail("expected panel_size_m <= spacing_m (" + FormatNumber(lighting.spacing_m) +
-              " m), got " + FormatNumber(lighting.panel_size_m));
+// Before the props: they need a corridor to hang in, and an empty plan is the first mistake.
+void CheckSomeFloor(const MapReader& map, const FloorPlan& plan) {
+  if (plan.corridors.empty() && plan.open_areas.empty()) {
+    map.self().Fail("expected at least one corridor or open area (keys 'corridors', 'open_areas')");
   }
-  return lighting;
-}
-
-std::string ReadTextureName(const Value& value) {
-  const std::string name = value.String();
-  if (IsTextureName(name)) return name;
-  const std::string hint = ClosestMatch(name, TextureNames());
-  value.Fail("expected a texture name (one of " + OneOf(TextureNames()) + "), got " +
-             value.Describe() + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
 }
 
 }  // namespace
 
-TextureSpec ReadTexture(const Value& value, TextureSpec spec) {
-  if (value.node().IsScalar()) {
-    spec.name = ReadTextureName(value);
-    return spec;
-  }
-  if (!value.node().IsMap()) value.Expected("a texture name or a map {name, seed, ...}");
-  MapReader map(value, keys::kTexture);
-  if (const std::optional<Value> name = map.Find("name")) spec.name = ReadTextureName(*name);
-  map.Unsigned("seed", &spec.seed);
-  map.Number("scale", &spec.scale, Range::Positive());
-  map.Number("contrast", &spec.contrast, Range::NonNegative());
-  map.Number("albedo", &spec.albedo, Range::Closed(0, 1));
-  return spec;
+const FieldTable<Corridor>& CorridorFields() {
+  using C = Corridor;
+  static const FieldTable<C> table = {
+      StringField<C>("name", &C::name,
+                     {.meaning = "props refer to it", .range = "non-empty, unique among corridors"})
+          .Required()
+          .ReadElsewhere(),
+      PointsField<C>("centre_line", &C::centre_line, [](const C&) { return 2; },
+                     {.unit = "m", .meaning = "centre line"}),
+      NumberField<C>("width_m", &C::width_m, Range::Positive(),
+                     {.unit = "m", .meaning = "wall to wall"}),
+      NumberField<C>("height_m", &C::height_m, Range::Positive(),
+                     {.unit = "m", .meaning = "floor to ceiling"}),
+      TextureField<C>("wall", &C::wall, {.meaning = "both walls and end walls"}),
+      TextureField<C>("floor", &C::floor, {}),
+      TextureField<C>("ceiling", &C::ceiling, {}),
+  };
+  return table;
 }
 
-void ReadTextureKey(const MapReader& map, const std::string& key, TextureSpec* spec) {
-  if (const std::optional<Value> value = map.Find(key)) *spec = ReadTexture(*value, *spec);
+const FieldTable<OpenArea>& OpenAreaFields() {
+  using A = OpenArea;
+  static const FieldTable<A> table = {
+      StringField<A>("name", &A::name, {.meaning = "for messages"}),
+      PointField<A>("centre", &A::centre, {}, {.unit = "m", .meaning = "centre of the rectangle"}),
+      PointField<A>("size", &A::size, Range::Positive(),
+                    {.unit = "m", .meaning = "edges along its own x, y"}),
+      DegreesField<A>("yaw_deg", &A::yaw_rad, {},
+                      {.unit = "deg", .meaning = "orientation of its x axis"}),
+      NumberField<A>("height_m", &A::height_m, Range::Positive(),
+                     {.unit = "m", .meaning = "floor to ceiling"}),
+      TextureField<A>("wall", &A::wall, {}),
+      TextureField<A>("floor", &A::floor, {}),
+      TextureField<A>("ceiling", &A::ceiling, {}),
+  };
+  return table;
 }
 
-FloorPlan ReadFloorPlan(const Value& value) {
-  MapReader map(value, keys::kFloorPlan);
-  FloorPlan plan;
-  if (const std::optional<Value> list = map.Find("corridors")) {
-    for (const Value& item : list->Items())
-      plan.corridors.push_back(ReadCorridor(item, plan.corridors));
-  }
-  if (const std::optional<Value> list = map.Find("open_areas")) {
-    for (const Value& item : list->Items()) plan.open_areas.push_back(ReadOpenArea(item));
-  }
-  if (plan.corridors.empty() && plan.open_areas.empty()) {
-    value.Fail("expected at least one corridor or open area (keys 'corridors', 'open_areas')");
-  }
-  // Props after corridors: they refer to corridors by name, whatever the key order.
-  if (const std::optional<Value> list = map.Find("props")) {
-    for (const Value& item : list->Items()) plan.props.push_back(ReadProp(item, plan.corridors));
-  }
-  if (const std::optional<Value> skirting = map.Find("skirting")) {
-    plan.skirting = ReadSkirting(*skirting);
-  }
-  if (const std::optional<Value> lighting = map.Find("lighting")) {
-    plan.lighting = ReadLighting(*lighting);
-  }
-  return plan;
+const FieldTable<Prop>& PropFields() {
+  using P = Prop;
+  const FieldDoc by_type = {.unit = "m", .default_text = "by type"};
+  auto with = [](FieldDoc doc, std::string meaning, std::string also = "") {
+    doc.meaning = std::move(meaning);
+    doc.also = std::move(also);
+    return doc;
+  };
+  static const FieldTable<P> table = {
+      EnumField<P>("type", &P::type, PropTypeNames(), "a prop type", {}).Required().ReadElsewhere(),
+      StringField<P>("corridor", &P::corridor,
+                     {.meaning = "the corridor it is in", .range = "a corridor's name"})
+          .Required()
+          .ReadElsewhere(),
+      EnumField<P>("side", &P::side, SideNames(), "a wall side",
+                   {.meaning = "wall, facing along the centre line"}),
+      NumberField<P>("at_m", &P::at_m, Range::NonNegative(),
+                     {.unit = "m",
+                      .meaning = "arc length of the (first) prop's centre",
+                      .range = "[0, corridor length]"}),
+      NumberField<P>("every_m", &P::every_m, Range::NonNegative(),
+                     {.unit = "m", .meaning = "repeat spacing, 0 = a single prop"}),
+      NumberField<P>("until_m", &P::until_m, {},
+                     {.unit = "m",
+                      .meaning = "last arc length for repeats, < 0 = corridor end",
+                      .range = "< 0, or [`at_m`, corridor length]"}),
+      NumberField<P>("width_m", &P::width_m, Range::Positive(), with(by_type, "along the wall")),
+      NumberField<P>("height_m", &P::height_m, Range::Positive(), with(by_type, "vertical")),
+      NumberField<P>("elevation_m", &P::elevation_m, Range::NonNegative(),
+                     with(by_type, "height of the prop's centre above the floor",
+                          "prop between floor and ceiling")),
+      NumberField<P>("depth_m", &P::depth_m, Range::Positive(),
+                     with(by_type, "how far it stands out of the wall", "< corridor width / 2")),
+      TextureField<P>("texture", &P::texture, {.default_text = "by type, seed 7"}),
+  };
+  return table;
 }
+
+const FieldTable<FloorPlan>& FloorPlanFields() {
+  using F = FloorPlan;
+  static const FieldTable<F> table = [] {
+    Field<F> open_areas = ListSection<F, OpenArea>(
+        "open_areas", &F::open_areas,
+        [](const Value& item, const F&) { return ReadMap(item, OpenAreaFields()); },
+        OpenAreaFields(), {.meaning = "rectangular halls joined with the corridors they overlap"});
+    open_areas.read = [read = open_areas.read](const MapReader& map, F& plan) {
+      read(map, plan);
+      CheckSomeFloor(map, plan);
+    };
+    return FieldTable<F>{
+        ListSection<F, Corridor>(
+            "corridors", &F::corridors,
+            [](const Value& item, const F& plan) { return ReadCorridor(item, plan.corridors); },
+            CorridorFields(),
+            {.meaning = "corridors", .range = "at least one corridor or open area in all"}),
+        open_areas,
+        // After the corridors in the table: whatever the order of the file's keys, a prop can
+        // refer to every corridor.
+        ListSection<F, Prop>(
+            "props", &F::props,
+            [](const Value& item, const F& plan) { return ReadProp(item, plan.corridors); },
+            PropFields(), {.meaning = "[props](#props) on corridor walls"}),
+        MapSection<F, Skirting>(
+            "skirting", &F::skirting, false, ReadSkirting, SkirtingFields(),
+            {.meaning = "skirting boards along every wall", .default_text = "see below"}),
+        MapSection<F, Lighting>(
+            "lighting", &F::lighting, false, ReadLighting, LightingFields(),
+            {.meaning = "ceiling light panels (the light sources)", .default_text = "see below"}),
+    };
+  }();
+  return table;
+}
+
+FloorPlan ReadFloorPlan(const Value& value) { return ReadMap(value, FloorPlanFields()); }
 
 }  // namespace sim::internal

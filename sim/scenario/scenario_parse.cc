@@ -1,11 +1,12 @@
-// ParseScenario and LoadScenario: the top level, camera, robot and movers (the floor plan is in
-// floor_plan_parse.cc).
-#include "sim/scenario/scenario_parse.h"
-
+// ParseScenario and LoadScenario, with the field tables of the robot, the movers' scripts, the
+// movers and the top level, and their checks between keys (the floor plan is in
+// floor_plan_parse.cc, cameras, lidars and textures in scenario_fields.cc).
+#include <algorithm>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
+#include "sim/scenario/scenario_fields.h"
 #include "sim/scenario/scenario_schema.h"
 #include "sim/scenario/scenario_yaml.h"
 
@@ -13,102 +14,14 @@ namespace sim {
 namespace internal {
 namespace {
 
-constexpr int kMaxImageSide = 16384;  // [px] beyond any camera we simulate
-constexpr int kMaxSupersampling = 8;  // 64 rays per pixel is plenty for anti-aliasing
+using Type = MoverScript::Type;
 
-CameraModel ReadCamera(const Value& value) {
-  MapReader map(value, keys::kCamera);
-  CameraModel camera;
-  map.Integer("width", &camera.width, 1, kMaxImageSide);
-  map.Integer("height", &camera.height, 1, kMaxImageSide);
-  map.Number("fx", &camera.fx, Range::Positive());
-  map.Number("fy", &camera.fy, Range::Positive());
-  map.Number("cx", &camera.cx);
-  map.Number("cy", &camera.cy);
-  map.Number("baseline_m", &camera.baseline_m, Range::Positive());
-  map.Number("fps", &camera.fps, Range::Positive());
-  map.Integer("supersampling", &camera.supersampling, 1, kMaxSupersampling);
-  map.Number("exposure_s", &camera.exposure_s, Range::Positive());
-  map.Bool("motion_blur", &camera.motion_blur);
-  map.Number("full_well_e", &camera.full_well_e, Range::Positive());
-  map.Number("read_noise_e", &camera.read_noise_e, Range::NonNegative());
-  map.Number("exposure_gain", &camera.exposure_gain, Range::Positive());
-  map.Number("gamma", &camera.gamma, Range::Positive());
-  map.Number("vignetting", &camera.vignetting, {0, 1, false, true});
-  map.Bool("noise", &camera.noise);
-  map.Number("mount_height_m", &camera.mount_height_m, Range::Positive());
-  map.Number("mount_forward_m", &camera.mount_forward_m);
-  map.Degrees("mount_pitch_deg", &camera.mount_pitch_rad, Range::Open(-90, 90));
-  // Checks between keys come after all keys are read: either key may be the one left default.
-  if (camera.cx < 0 || camera.cx > camera.width) {
-    map.At("cx").Fail("expected the principal point inside the image, cx in [0, " +
-                      std::to_string(camera.width) + "], got " + FormatNumber(camera.cx));
-  }
-  if (camera.cy < 0 || camera.cy > camera.height) {
-    map.At("cy").Fail("expected the principal point inside the image, cy in [0, " +
-                      std::to_string(camera.height) + "], got " + FormatNumber(camera.cy));
-  }
-  if (camera.exposure_s > 1.0 / camera.fps) {
-    map.At("exposure_s")
-        .Fail("expected exposure_s <= 1 / fps = " + FormatNumber(1.0 / camera.fps) + " s, got " +
-              FormatNumber(camera.exposure_s));
-  }
-  return camera;
-}
+bool ForwardBack(const Robot& robot) { return robot.mode == Robot::Mode::kForwardBack; }
 
-LidarModel ReadLidar(const Value& value) {
-  MapReader map(value, keys::kLidar);
-  LidarModel lidar;
-  map.Bool("enabled", &lidar.enabled);
-  map.Integer("beams", &lidar.beams, 2, 100000);
-  map.Degrees("fov_deg", &lidar.fov_rad, {0, 360, true, false});
-  map.Number("range_min_m", &lidar.range_min_m, Range::NonNegative());
-  map.Number("range_max_m", &lidar.range_max_m, Range::Positive());
-  map.Number("rate_hz", &lidar.rate_hz, Range::Positive());
-  map.Number("sweep_s", &lidar.sweep_s, Range::Positive());
-  map.Number("sigma_near_m", &lidar.sigma_near_m, Range::NonNegative());
-  map.Number("sigma_far_m", &lidar.sigma_far_m, Range::NonNegative());
-  map.Number("split_m", &lidar.split_m, Range::Positive());
-  map.Number("mount_height_m", &lidar.mount_height_m, Range::Positive());
-  map.Number("mount_forward_m", &lidar.mount_forward_m);
-  map.Bool("noise", &lidar.noise);
-  if (lidar.range_max_m <= lidar.range_min_m) {
-    map.At(map.Has("range_max_m") ? "range_max_m" : "range_min_m")
-        .Fail("expected range_max_m > range_min_m = " + FormatNumber(lidar.range_min_m) + ", got " +
-              FormatNumber(lidar.range_max_m));
-  }
-  if (lidar.sweep_s > 1.0 / lidar.rate_hz) {
-    map.At(map.Has("sweep_s") ? "sweep_s" : "rate_hz")
-        .Fail("expected sweep_s <= 1 / rate_hz = " + FormatNumber(1.0 / lidar.rate_hz) +
-              " s, got " + FormatNumber(lidar.sweep_s));
-  }
-  return lidar;
-}
-
-Robot ReadRobot(const Value& value) {
-  MapReader map(value, keys::kRobot);
-  Robot robot;
-  robot.where = value.where();
-  if (const std::optional<Value> mode = map.Find("mode")) {
-    robot.mode = mode->Enum(RobotModeNames(), "a robot mode");
-  }
-  const std::string mode_name = NameOf(RobotModeNames(), robot.mode);
-  map.RestrictTo(RobotKeys(robot.mode),
-                 "does not apply to mode '" + mode_name + "' (only to forward_back)");
-  // forward_back needs only the start position; its heading may come from start_yaw_deg.
-  robot.path = map.Get("path").Polyline(robot.mode == Robot::Mode::kFollowPath ? 2 : 1);
-  robot.start_yaw_given = map.Degrees("start_yaw_deg", &robot.start_yaw_rad);
-  map.Number("speed_mps", &robot.speed_mps, Range::Positive());
-  map.Number("max_accel_mps2", &robot.max_accel_mps2, Range::Positive());
-  map.Degrees("max_turn_rate_deg_s", &robot.max_turn_rate_rad_s, Range::Positive());
-  map.Number("start_delay_s", &robot.start_delay_s, Range::NonNegative());
-  map.Number("forward_back_distance_m", &robot.forward_back_distance_m, Range::Positive());
-  map.Integer("forward_back_legs", &robot.forward_back_legs, 1, 1000);
-  map.Number("pause_s", &robot.pause_s, Range::NonNegative());
-  if (const std::optional<Value> size = map.Find("body_size")) {
-    robot.body_size = size->Point3(Range::Positive());
-  }
-  return robot;
+std::function<bool(const MoverScript&)> ScriptTypes(std::vector<Type> types) {
+  return [types](const MoverScript& s) {
+    return std::find(types.begin(), types.end(), s.type) != types.end();
+  };
 }
 
 void CheckScript(const MapReader& map, const MoverScript& script) {
@@ -130,48 +43,8 @@ void CheckScript(const MapReader& map, const MoverScript& script) {
   }
 }
 
-MoverScript ReadScript(const Value& value) {
-  MapReader map(value, keys::kScript);
-  MoverScript script;
-  script.type = map.Get("type").Enum(ScriptTypeNames(), "a script type");
-  map.RestrictTo(ScriptKeys(script.type),
-                 "does not apply to script type '" + NameOf(ScriptTypeNames(), script.type) + "'");
-  map.Number("start_s", &script.start_s, Range::NonNegative());
-  map.Number("end_s", &script.end_s);
-  map.Number("speed_mps", &script.speed_mps, Range::Positive());
-  using Type = MoverScript::Type;
-  if (script.type == Type::kPath || script.type == Type::kStopGo) {
-    script.waypoints = map.Get("waypoints").Polyline(2);
-  } else if (script.type == Type::kBackForth) {
-    const Value waypoints = map.Get("waypoints");
-    script.waypoints = waypoints.Polyline(2);
-    if (script.waypoints.size() != 2) {
-      waypoints.Fail("expected exactly 2 points (the two ends), got " +
-                     std::to_string(script.waypoints.size()));
-    }
-  }
-  map.Number("gap_min_m", &script.gap_min_m, Range::Positive());
-  map.Number("gap_max_m", &script.gap_max_m, Range::Positive());
-  map.Number("gap_period_s", &script.gap_period_s, Range::Positive());
-  map.Point2("centre", &script.centre);
-  map.Number("side_m", &script.side_m, Range::Positive());
-  map.Number("corner_radius_m", &script.corner_radius_m, Range::NonNegative());
-  map.Degrees("yaw_rate_deg_s", &script.yaw_rate_rad_s);
-  map.Degrees("start_yaw_deg", &script.start_yaw_rad);
-  map.Number("go_s", &script.go_s, Range::Positive());
-  map.Number("stop_s", &script.stop_s, Range::NonNegative());
-  map.Point2("velocity", &script.velocity);
-  map.Degrees("spin_deg_s", &script.spin_rad_s);
-  map.Number("drop_height_m", &script.drop_height_m, Range::NonNegative());
-  map.Number("mass_kg", &script.mass_kg, Range::Positive());
-  map.Number("friction", &script.friction, Range::NonNegative());
-  map.Number("restitution", &script.restitution, Range::Closed(0, 1));
-  CheckScript(map, script);
-  return script;
-}
-
 Mover ReadMover(const Value& value, const std::vector<Mover>& previous) {
-  MapReader map(value, keys::kMover);
+  const MapReader map(value, KeysOf(MoverFields()));
   Mover mover;
   mover.where = value.where();
   map.Integer("id", &mover.id, 1, 65535);
@@ -181,40 +54,223 @@ Mover ReadMover(const Value& value, const std::vector<Mover>& previous) {
                         std::to_string(mover.id) + " again (first at " + other.where + ")");
     }
   }
-  map.String("name", &mover.name);
-  if (const std::optional<Value> size = map.Find("size")) {
-    mover.size = size->Point3(Range::Positive());
-  }
-  ReadTextureKey(map, "texture", &mover.texture);
-  mover.script = ReadScript(map.Get("script"));
+  ReadFields(map, MoverFields(), &mover);
   return mover;
 }
 
-Scenario ReadScenario(const Value& root) {
-  MapReader map(root, keys::kScenario);
-  Scenario scenario;
-  scenario.source_path = root.source();
-  const Value name = map.Get("name");
-  scenario.name = name.String();
-  if (scenario.name.empty()) name.Expected("a non-empty name");
-  map.String("description", &scenario.description);
-  scenario.duration_s = map.Get("duration_s").Number(Range::Positive());
-  map.Unsigned("seed", &scenario.seed);
-  scenario.floor_plan = ReadFloorPlan(map.Get("floor_plan"));
-  if (const std::optional<Value> camera = map.Find("camera")) {
-    scenario.camera = ReadCamera(*camera);
-  }
-  if (const std::optional<Value> lidar = map.Find("lidar")) scenario.lidar = ReadLidar(*lidar);
-  scenario.robot = ReadRobot(map.Get("robot"));
-  if (const std::optional<Value> movers = map.Find("movers")) {
-    for (const Value& item : movers->Items()) {
-      scenario.movers.push_back(ReadMover(item, scenario.movers));
-    }
-  }
-  return scenario;
+}  // namespace
+
+const FieldTable<Robot>& RobotFields() {
+  using R = Robot;
+  static const FieldTable<R> table = {
+      EnumField<R>("mode", &R::mode, RobotModeNames(), "a robot mode", {})
+          .ReadBy([](const MapReader& map, R& robot) {
+            if (const std::optional<Value> mode = map.Find("mode")) {
+              robot.mode = mode->Enum(RobotModeNames(), "a robot mode");
+            }
+            map.RestrictTo(KeysThatApply(RobotFields(), robot),
+                           "does not apply to mode '" + NameOf(RobotModeNames(), robot.mode) +
+                               "' (only to forward_back)");
+          }),
+      // forward_back needs only the start position; its heading may come from start_yaw_deg.
+      PointsField<R>("path", &R::path, [](const R& r) { return ForwardBack(r) ? 1 : 2; },
+                     {.unit = "m",
+                      .meaning = "waypoints; the first is the start position",
+                      .range = ">= 2 points (`forward_back`: >= 1), no zero-length segment"}),
+      [] {
+        Field<R> f =
+            DegreesField<R>("start_yaw_deg", &R::start_yaw_rad, {},
+                            {.unit = "deg",
+                             .meaning = "initial heading; giving it sets `start_yaw_given`",
+                             .default_text = "towards the 2nd waypoint"});
+        f.parse = [](const Value& v, R& r) {
+          r.start_yaw_rad = v.Degrees();
+          r.start_yaw_given = true;
+        };
+        // Without it the heading comes from the path; writing it would fix the heading.
+        f.write = [](YamlWriter& w, const R& r) {
+          if (r.start_yaw_given) w.Degrees("start_yaw_deg", r.start_yaw_rad);
+        };
+        return f;
+      }(),
+      NumberField<R>("speed_mps", &R::speed_mps, Range::Positive(),
+                     {.unit = "m/s", .meaning = "cruise speed"}),
+      NumberField<R>("max_accel_mps2", &R::max_accel_mps2, Range::Positive(), {.unit = "m/s^2"}),
+      DegreesField<R>("max_turn_rate_deg_s", &R::max_turn_rate_rad_s, Range::Positive(),
+                      {.unit = "deg/s"}),
+      NumberField<R>("start_delay_s", &R::start_delay_s, Range::NonNegative(),
+                     {.unit = "s", .meaning = "standstill before moving"}),
+      SizeField<R>("body_size", &R::body_size, Range::Positive(),
+                   {.unit = "m",
+                    .meaning = "the base's box (length, width, height) around the base origin, "
+                               "on the floor: the body of the Bullet interpenetration check"}),
+      NumberField<R>("forward_back_distance_m", &R::forward_back_distance_m, Range::Positive(),
+                     {.unit = "m", .meaning = "`forward_back` only: length of each leg"})
+          .When(ForwardBack),
+      IntegerField<R>("forward_back_legs", &R::forward_back_legs, 1, 1000,
+                      {.meaning = "`forward_back` only: number of legs (2 = there and back)"})
+          .When(ForwardBack),
+      NumberField<R>("pause_s", &R::pause_s, Range::NonNegative(),
+                     {.unit = "s", .meaning = "`forward_back` only: standstill between legs"})
+          .When(ForwardBack),
+  };
+  return table;
 }
 
-}  // namespace
+const FieldTable<MoverScript>& ScriptFields() {
+  using S = MoverScript;
+  const auto along_path = ScriptTypes({Type::kPath, Type::kBackForth, Type::kStopGo});
+  const auto at_centre = ScriptTypes({Type::kSquare, Type::kRotate, Type::kPhysics});
+  const auto physics = ScriptTypes({Type::kPhysics});
+  static const FieldTable<S> table = {
+      EnumField<S>("type", &S::type, ScriptTypeNames(), "a script type", {.range = "a type above"})
+          .Required()
+          .ReadBy([](const MapReader& map, S& script) {
+            script.type = map.Get("type").Enum(ScriptTypeNames(), "a script type");
+            map.RestrictTo(
+                KeysThatApply(ScriptFields(), script),
+                "does not apply to script type '" + NameOf(ScriptTypeNames(), script.type) + "'");
+          }),
+      NumberField<S>("start_s", &S::start_s, Range::NonNegative(),
+                     {.unit = "s", .meaning = "start of the motion"}),
+      // A physics box moves until it comes to rest: there is no end to its script.
+      NumberField<S>("end_s", &S::end_s, {},
+                     {.unit = "s", .meaning = "end of the motion", .also = "> `start_s`"})
+          .When([](const S& s) { return s.type != Type::kPhysics; }),
+      NumberField<S>("speed_mps", &S::speed_mps, Range::Positive(),
+                     {.unit = "m/s", .meaning = "path speed"})
+          .When(ScriptTypes({Type::kPath, Type::kBackForth, Type::kSquare, Type::kStopGo})),
+      [&along_path] {
+        Field<S> f = PointsField<S>("waypoints", &S::waypoints, [](const S&) { return 2; },
+                                    {.unit = "m",
+                                     .meaning = "path",
+                                     .default_text = "- (where it applies)",
+                                     .range = "see the types, no zero-length segment"});
+        f.parse = [](const Value& v, S& s) {
+          s.waypoints = v.Polyline(2);
+          if (s.type == Type::kBackForth && s.waypoints.size() != 2) {
+            v.Fail("expected exactly 2 points (the two ends), got " +
+                   std::to_string(s.waypoints.size()));
+          }
+        };
+        return f.When(along_path);
+      }(),
+      NumberField<S>(
+          "gap_min_m", &S::gap_min_m, Range::Positive(),
+          {.unit = "m", .meaning = "smallest gap ahead of the robot", .also = "<= `gap_max_m`"})
+          .When(ScriptTypes({Type::kLead})),
+      NumberField<S>("gap_max_m", &S::gap_max_m, Range::Positive(),
+                     {.unit = "m", .meaning = "largest gap"})
+          .When(ScriptTypes({Type::kLead})),
+      NumberField<S>("gap_period_s", &S::gap_period_s, Range::Positive(),
+                     {.unit = "s", .meaning = "period of the gap's oscillation"})
+          .When(ScriptTypes({Type::kLead})),
+      PointField<S>(
+          "centre", &S::centre, {},
+          {.unit = "m", .meaning = "`square`: track centre, `rotate` and `physics`: position"})
+          .When(at_centre),
+      NumberField<S>("side_m", &S::side_m, Range::Positive(),
+                     {.unit = "m", .meaning = "`square`: edge length"})
+          .When(ScriptTypes({Type::kSquare})),
+      NumberField<S>(
+          "corner_radius_m", &S::corner_radius_m, Range::NonNegative(),
+          {.unit = "m", .meaning = "`square`: rounded corners", .range = "[0, `side_m` / 2]"})
+          .When(ScriptTypes({Type::kSquare})),
+      DegreesField<S>("yaw_rate_deg_s", &S::yaw_rate_rad_s, {},
+                      {.unit = "deg/s", .meaning = "`rotate`: spin rate"})
+          .When(ScriptTypes({Type::kRotate})),
+      DegreesField<S>("start_yaw_deg", &S::start_yaw_rad, {},
+                      {.unit = "deg", .meaning = "`rotate`, `physics`: initial yaw"})
+          .When(ScriptTypes({Type::kRotate, Type::kPhysics})),
+      NumberField<S>("go_s", &S::go_s, Range::Positive(),
+                     {.unit = "s", .meaning = "`stop_and_go`: moving time per cycle"})
+          .When(ScriptTypes({Type::kStopGo})),
+      NumberField<S>("stop_s", &S::stop_s, Range::NonNegative(),
+                     {.unit = "s", .meaning = "`stop_and_go`: standing time per cycle"})
+          .When(ScriptTypes({Type::kStopGo})),
+      PointField<S>("velocity", &S::velocity, {},
+                    {.unit = "m/s", .meaning = "`physics`: horizontal velocity given at `start_s`"})
+          .When(physics),
+      DegreesField<S>(
+          "spin_deg_s", &S::spin_rad_s, {},
+          {.unit = "deg/s", .meaning = "`physics`: spin about the vertical given at `start_s`"})
+          .When(physics),
+      NumberField<S>(
+          "drop_height_m", &S::drop_height_m, Range::NonNegative(),
+          {.unit = "m", .meaning = "`physics`: height of its bottom above the floor at t = 0"})
+          .When(physics),
+      NumberField<S>("mass_kg", &S::mass_kg, Range::Positive(),
+                     {.unit = "kg", .meaning = "`physics`"})
+          .When(physics),
+      NumberField<S>("friction", &S::friction, Range::NonNegative(),
+                     {.meaning = "`physics`: Coulomb coefficient (Bullet multiplies the two "
+                                 "bodies'; the floor and walls have 1, the robot and scripted "
+                                 "boxes 0.3)"})
+          .When(physics),
+      NumberField<S>("restitution", &S::restitution, Range::Closed(0, 1),
+                     {.meaning = "`physics`: bounce (multiplied by the other body's: 1 for the "
+                                 "floor, walls, robot and scripted boxes)"})
+          .When(physics),
+  };
+  return table;
+}
+
+MoverScript ReadScript(const Value& value) {
+  return ReadMap(value, ScriptFields(), MoverScript{}, CheckScript);
+}
+
+Robot ReadRobot(const Value& value) {
+  Robot robot;
+  robot.where = value.where();
+  return ReadMap(value, RobotFields(), robot);
+}
+
+const FieldTable<Mover>& MoverFields() {
+  using M = Mover;
+  static const FieldTable<M> table = {
+      IntegerField<M>("id", &M::id, 1, 65535, {.meaning = "instance id", .also = "unique"})
+          .ReadElsewhere(),
+      StringField<M>("name", &M::name, {}),
+      SizeField<M>("size", &M::size, Range::Positive(),
+                   {.unit = "m", .meaning = "box edges along its x, y, z"}),
+      TextureField<M>("texture", &M::texture, {}),
+      MapSection<M, MoverScript>("script", &M::script, true, ReadScript, ScriptFields(),
+                                 {.meaning = "the motion, below"}),
+  };
+  return table;
+}
+
+const FieldTable<Scenario>& ScenarioFields() {
+  using S = Scenario;
+  static const FieldTable<S> table = {
+      StringField<S>("name", &S::name, {.meaning = "scenario name", .range = "non-empty"})
+          .Required()
+          .ReadBy([](const MapReader& map, S& s) {
+            const Value name = map.Get("name");
+            s.name = name.String();
+            if (s.name.empty()) name.Expected("a non-empty name");
+          }),
+      StringField<S>("description", &S::description, {.meaning = "free text"}),
+      NumberField<S>("duration_s", &S::duration_s, Range::Positive(),
+                     {.unit = "s", .meaning = "length of the sequence"})
+          .Required(),
+      UnsignedField<S>("seed", &S::seed,
+                       {.meaning = "master seed (noise, textures not seeded explicitly)"}),
+      MapSection<S, FloorPlan>("floor_plan", &S::floor_plan, true, ReadFloorPlan, FloorPlanFields(),
+                               {.meaning = "[floor plan](#floor-plan)"}),
+      MapSection<S, CameraModel>("camera", &S::camera, false, ReadCamera, CameraFields(),
+                                 {.meaning = "[camera](#camera)", .default_text = "all defaults"}),
+      MapSection<S, LidarModel>("lidar", &S::lidar, false, ReadLidar, LidarFields(),
+                                {.meaning = "[lidar](#lidar)", .default_text = "all defaults"}),
+      MapSection<S, Robot>("robot", &S::robot, true, ReadRobot, RobotFields(),
+                           {.meaning = "[robot](#robot)"}),
+      ListSection<S, Mover>("movers", &S::movers,
+                            [](const Value& item, const S& s) { return ReadMover(item, s.movers); },
+                            MoverFields(), {.meaning = "[movers](#movers)"}),
+  };
+  return table;
+}
+
 }  // namespace internal
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source_name) {
@@ -229,7 +285,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source_n
                           ": expected one YAML document, got " + std::to_string(documents.size()));
     }
     const YAML::Node& root = documents[0];
-    return internal::ReadScenario(internal::Value(root, "", root.Mark(), &source_name));
+    Scenario scenario;
+    scenario.source_path = source_name;
+    return internal::ReadMap(internal::Value(root, "", root.Mark(), &source_name),
+                             internal::ScenarioFields(), scenario);
   } catch (const YAML::Exception& e) {
     // Syntax errors (and anything else yaml-cpp rejects) keep yaml-cpp's position.
     throw ScenarioError(Where(source_name, e.mark) + ": YAML syntax error: " + e.msg);

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "sim/scenario/scenario_fields.h"
 #include "sim/scenario/scenario_schema.h"
 #include "sim/scenario/scenario_test_util.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -220,6 +221,20 @@ TEST(ScenarioYaml, DocsExampleIsTheFullExample) {
       << "docs/scenarios.md must contain tests/data/scenarios/full_example.yaml verbatim";
 }
 
+// The key tables of docs/scenarios.md are generated from the field tables that drive the
+// reader and the writer: a key added, renamed or re-documented in code must be pasted there.
+TEST(ScenarioYaml, DocsKeyTablesAreTheFieldTables) {
+  const std::string docs = ReadFile("docs/scenarios.md");
+  const std::vector<KeyTable> tables = ScenarioKeyTables();
+  ASSERT_EQ(tables.size(), 10u);
+  for (const KeyTable& table : tables) {
+    EXPECT_NE(docs.find(table.markdown), std::string::npos)
+        << "docs/scenarios.md: the " << table.section
+        << " key table differs from the field tables; it should read:\n"
+        << table.markdown;
+  }
+}
+
 TEST(ScenarioYaml, DocsTableListsEveryKey) {
   const std::string docs = ReadFile("docs/scenarios.md");
   Scenario forward_back = LoadScenario(kFullExample);
@@ -230,7 +245,7 @@ TEST(ScenarioYaml, DocsTableListsEveryKey) {
       EXPECT_NE(docs.find("| `" + key + "`"), std::string::npos) << key << " is not documented";
     }
   }
-  for (const std::string& key : keys::kTexture) {
+  for (const std::string& key : internal::KeysOf(internal::TextureFields())) {
     EXPECT_NE(docs.find("| `" + key + "`"), std::string::npos) << key << " is not documented";
   }
 }
