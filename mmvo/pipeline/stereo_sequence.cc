@@ -1,10 +1,30 @@
 #include "mmvo/pipeline/stereo_sequence.h"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/input_error.h"
 
 namespace mmvo {
 namespace {
+
+// Datasets of mmvo simulate before format_version 2 wrote calib.txt's principal point in the
+// continuous pixel convention, half a pixel off for this reader: refuse them rather than run
+// half a pixel off. Folders without meta.json (KITTI and other tools) are taken as they are.
+void RefuseOldMmvoCalibration(const std::filesystem::path& folder) {
+  const std::filesystem::path meta = folder / "meta.json";
+  if (!std::filesystem::exists(meta)) return;
+  std::ifstream in(meta);
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!json.is_object() || json.value("format", "") != "mmvo-dataset") return;
+  const nlohmann::json version = json.value("format_version", nlohmann::json());
+  if (version.is_number_integer() && version.get<int>() < 2) {
+    throw InputError(meta.string() + ": format_version " + version.dump() +
+                     " writes calib.txt with pixel centres at +0.5, half a pixel off the "
+                     "OpenCV convention it is read in; simulate the dataset again");
+  }
+}
 
 std::filesystem::path ImagePath(const std::filesystem::path& folder, int camera, int frame) {
   return folder / ("image_" + std::to_string(camera)) / FrameFileName(frame, ".png");
@@ -16,6 +36,7 @@ StereoSequence::StereoSequence(std::filesystem::path folder) : folder_(std::move
   if (!std::filesystem::is_directory(folder_)) {
     throw InputError(folder_.string() + ": not a folder");
   }
+  RefuseOldMmvoCalibration(folder_);
   times_ = ReadTimes(folder_ / "times.txt");
   if (times_.empty()) throw InputError((folder_ / "times.txt").string() + ": no frames");
   const Image8 first = ReadPng8(ImagePath(folder_, 0, 0));

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/input_error.h"
 
@@ -58,6 +60,21 @@ TEST(StereoSequence, MissingOrWrongPartsAreInputErrors) {
   EXPECT_THAT([] { StereoSequence s(MakeFolder("mmvo_sequence_bad", false, -0.12)); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("baseline > 0")));
   EXPECT_THROW(StereoSequence{"/nonexistent/folder"}, InputError);
+}
+
+// mmvo datasets of format_version 1 held the principal point half a pixel off the convention
+// calib.txt is read in: they are refused; version 2 and folders of other tools are read.
+TEST(StereoSequence, RefusesMmvoDatasetsWithTheOldCalibrationConvention) {
+  const auto root = MakeFolder("mmvo_sequence_meta", false);
+  std::ofstream(root / "meta.json") << R"({"format": "mmvo-dataset", "format_version": 1})";
+  EXPECT_THAT([&] { StereoSequence s(root); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::AllOf(::testing::HasSubstr("meta.json: format_version 1"),
+                                   ::testing::HasSubstr("simulate the dataset again"))));
+  std::ofstream(root / "meta.json") << R"({"format": "mmvo-dataset", "format_version": 2})";
+  EXPECT_EQ(StereoSequence(root).rig().left.cx, 32.0);
+  std::ofstream(root / "meta.json") << R"({"format": "other-tool", "format_version": 1})";
+  EXPECT_NO_THROW(StereoSequence{root});
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ std::string MetaJson(const Scenario& scenario, const DatasetTrajectories& t, boo
                      const Pose3& base_from_cam0) {
   nlohmann::json meta;
   meta["format"] = "mmvo-dataset";
-  meta["format_version"] = 1;
+  meta["format_version"] = 2;  // 2: calib.txt and orbslam2.yaml in the OpenCV pixel convention
   meta["scenario"] = scenario.name;
   meta["seed"] = scenario.seed;
   meta["frames"] = t.times_s.size();
