@@ -69,14 +69,16 @@ std::optional<BodyMotion> MotionOf(const Truth& truth, int instance, int a, int 
   if (instance == 0) return BodyMotion{cam_b_from_world * world_from_cam_a, false};
   const auto mover = truth.movers.find(instance);
   if (mover == truth.movers.end()) return std::nullopt;
-  const auto at_a = PoseAt(mover->second, truth.cam0[a].time_s);
-  const auto at_b = PoseAt(mover->second, truth.cam0[b].time_s);
-  if (!at_a || !at_b) return std::nullopt;
-  const Pose3 world_motion = *at_b * at_a->inverse();
-  const double angle_deg = Eigen::AngleAxisd(world_motion.linear()).angle() * 180 / M_PI;
+  const auto world_from_object_a = PoseAt(mover->second, truth.cam0[a].time_s);
+  const auto world_from_object_b = PoseAt(mover->second, truth.cam0[b].time_s);
+  if (!world_from_object_a || !world_from_object_b) return std::nullopt;
+  // The box's motion in world coordinates: a point of the box at a to where it is at b.
+  const Pose3 world_b_from_world_a = *world_from_object_b * world_from_object_a->inverse();
+  const double angle_deg = Eigen::AngleAxisd(world_b_from_world_a.linear()).angle() * 180 / M_PI;
   // Displacement of the box centre, and rotation: both small means it stood still.
-  const double shift = (at_b->translation() - at_a->translation()).norm();
-  return BodyMotion{cam_b_from_world * world_motion * world_from_cam_a,
+  const double shift =
+      (world_from_object_b->translation() - world_from_object_a->translation()).norm();
+  return BodyMotion{cam_b_from_world * world_b_from_world_a * world_from_cam_a,
                     shift >= o.still_m || angle_deg >= o.still_deg};
 }
 

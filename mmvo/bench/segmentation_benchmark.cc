@@ -55,21 +55,23 @@ SegmentationCase MakeCase(const std::string& name, const SyntheticSegmentationOp
 SyntheticMotionSpec Compose(const SyntheticMotionSpec& base, const Vec3& centre,
                             const Vec3& extra_rotation, const Vec3& extra_translation, int points,
                             double extent) {
-  Pose3 camera = Pose3::Identity(), spin = Pose3::Identity();
+  // to_from_from motions (synthetic_correspondences.h): the base's, then the extra one.
+  Pose3 base_to_from_from = Pose3::Identity(), extra_to_from_from = Pose3::Identity();
   if (base.rotation_axis_angle.norm() > 0) {
-    camera.linear() =
+    base_to_from_from.linear() =
         Eigen::AngleAxisd(base.rotation_axis_angle.norm(), base.rotation_axis_angle.normalized())
             .toRotationMatrix();
   }
-  camera.translation() = base.translation;
+  base_to_from_from.translation() = base.translation;
   if (extra_rotation.norm() > 0) {
-    spin.linear() =
+    extra_to_from_from.linear() =
         Eigen::AngleAxisd(extra_rotation.norm(), extra_rotation.normalized()).toRotationMatrix();
   }
-  spin.translation() = centre - spin.linear() * centre + extra_translation;
-  const Pose3 motion = camera * spin;
-  const Eigen::AngleAxisd rotation(motion.linear());
-  return {points, centre, extent, motion.translation(), rotation.angle() * rotation.axis()};
+  extra_to_from_from.translation() =
+      centre - extra_to_from_from.linear() * centre + extra_translation;
+  const Pose3 to_from_from = base_to_from_from * extra_to_from_from;
+  const Eigen::AngleAxisd rotation(to_from_from.linear());
+  return {points, centre, extent, to_from_from.translation(), rotation.angle() * rotation.axis()};
 }
 
 }  // namespace

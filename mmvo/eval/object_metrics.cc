@@ -24,9 +24,11 @@ Trajectory VisibleTruth(const Trajectory& truth, const std::vector<double>& visi
 void MotionErrors(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, ObjectMetrics& m) {
   std::vector<double> position, angle;
   for (size_t i = 0; i + 1 < gt.size(); ++i) {
-    const Pose3 motion_gt = gt[i + 1] * gt[i].inverse();
-    const Pose3 motion_est = est[i + 1] * est[i].inverse();
-    AppendError(motion_gt.inverse() * motion_est, position, angle);
+    // H = X(i+1) X(i)^-1, the world-frame motion: maps a point of the body at frame i (world
+    // coordinates) to where it is at frame i + 1.
+    const Pose3 truth_next_from_this = gt[i + 1] * gt[i].inverse();
+    const Pose3 estimate_next_from_this = est[i + 1] * est[i].inverse();
+    AppendError(truth_next_from_this.inverse() * estimate_next_from_this, position, angle);
   }
   m.motion_error_position_m = Rms(position);
   m.motion_error_rotation_deg = Rms(angle);
@@ -48,11 +50,12 @@ ObjectMetrics EvaluateObject(const Trajectory& truth, const Trajectory& estimate
   }
   std::vector<Pose3> gt, est;
   for (const auto& [i, j] : pairs) gt.push_back(visible[i].pose), est.push_back(estimate[j].pose);
-  const Mat3 align = est.front().linear().transpose() * gt.front().linear();
+  // The estimate's body axes against the box's, at the first matched frame.
+  const Mat3 estimate_object_from_object = est.front().linear().transpose() * gt.front().linear();
   std::vector<double> position, angle;
   for (size_t k = 0; k < gt.size(); ++k) {
     position.push_back((gt[k].translation() - est[k].translation()).norm());
-    const Mat3 error = gt[k].linear().transpose() * est[k].linear() * align;
+    const Mat3 error = gt[k].linear().transpose() * est[k].linear() * estimate_object_from_object;
     angle.push_back(RotationAngle(error) * kRadToDeg);
   }
   m.rmse_position_m = Rms(position);

@@ -99,10 +99,11 @@ std::string TopDown(const fs::path& dataset, const EstimateFolder& estimate, con
   plot.AddLine(x, y, "#000", false, "robot, ground truth");
   if (!estimate.cam0.empty() && !truth.empty()) {
     // Drawn as evaluated: origin-aligned to the first ground-truth pose.
-    const Pose3 align = truth.front().pose * estimate.cam0.front().pose.inverse();
+    const Pose3 world_from_estimate_world =
+        truth.front().pose * estimate.cam0.front().pose.inverse();
     x.clear(), y.clear();
     for (const auto& p : estimate.cam0) {
-      const Vec3 t = (align * p.pose).translation();
+      const Vec3 t = (world_from_estimate_world * p.pose).translation();
       x.push_back(t.x()), y.push_back(t.y());
     }
     plot.AddLine(x, y, "#000", true, "robot, estimate");

@@ -13,16 +13,20 @@ using eval_internal::AppendError;
 using eval_internal::kRadToDeg;
 using eval_internal::Rms;
 
-// Position and rotation errors of the matched pairs after applying `align` to the estimate.
+// Position and rotation errors of the matched pairs (world_from_cam0 of the truth, and of the
+// estimate in its own world) after mapping the estimate into the world.
 void PoseErrors(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate,
-                const Pose3& align, std::vector<double>& position, std::vector<double>& angle) {
+                const Pose3& world_from_estimate_world, std::vector<double>& position,
+                std::vector<double>& angle) {
   for (size_t i = 0; i < truth.size(); ++i) {
-    const Pose3 aligned = align * estimate[i];
+    const Pose3 aligned = world_from_estimate_world * estimate[i];
     position.push_back((truth[i].translation() - aligned.translation()).norm());
     angle.push_back(RotationAngle(truth[i].linear().transpose() * aligned.linear()) * kRadToDeg);
   }
 }
 
+// world_from_estimate_world: the rigid transform that best maps the estimated positions onto
+// the true ones (the first pose's alignment below three poses).
 Pose3 UmeyamaAlignment(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate) {
   if (truth.size() < 3) return truth.front() * estimate.front().inverse();
   Eigen::Matrix3Xd from(3, estimate.size()), to(3, truth.size());
@@ -30,18 +34,19 @@ Pose3 UmeyamaAlignment(const std::vector<Pose3>& truth, const std::vector<Pose3>
     from.col(i) = estimate[i].translation();
     to.col(i) = truth[i].translation();
   }
-  Pose3 align = Pose3::Identity();
-  align.matrix() = Eigen::umeyama(from, to, /*with_scaling=*/false);
-  return align;
+  Pose3 world_from_estimate_world = Pose3::Identity();
+  world_from_estimate_world.matrix() = Eigen::umeyama(from, to, /*with_scaling=*/false);
+  return world_from_estimate_world;
 }
 
 void RelativeErrors(const std::vector<Pose3>& truth, const std::vector<Pose3>& estimate,
                     TrajectoryMetrics& m) {
   std::vector<double> position, angle;
   for (size_t i = 0; i + 1 < truth.size(); ++i) {
-    const Pose3 truth_step = truth[i].inverse() * truth[i + 1];
-    const Pose3 estimate_step = estimate[i].inverse() * estimate[i + 1];
-    AppendError(truth_step.inverse() * estimate_step, position, angle);
+    // cam0 at frame i from cam0 at frame i + 1, true and estimated.
+    const Pose3 truth_this_from_next = truth[i].inverse() * truth[i + 1];
+    const Pose3 estimate_this_from_next = estimate[i].inverse() * estimate[i + 1];
+    AppendError(truth_this_from_next.inverse() * estimate_this_from_next, position, angle);
   }
   m.rpe_position_m = Rms(position);
   m.rpe_rotation_deg = Rms(angle);
@@ -74,13 +79,14 @@ ErrorSeries PositionErrorSeries(const Trajectory& truth, const Trajectory& estim
   ErrorSeries series;
   const auto pairs = MatchByTime(truth, estimate, options);
   if (pairs.empty()) return series;
-  const Pose3 align =
+  const Pose3 world_from_estimate_world =
       align_origin ? Pose3(truth[pairs[0].first].pose * estimate[pairs[0].second].pose.inverse())
                    : Pose3::Identity();
   for (const auto& [i, j] : pairs) {
     series.time_s.push_back(truth[i].time_s);
     series.error_m.push_back(
-        (truth[i].pose.translation() - (align * estimate[j].pose).translation()).norm());
+        (truth[i].pose.translation() - (world_from_estimate_world * estimate[j].pose).translation())
+            .norm());
   }
   return series;
 }

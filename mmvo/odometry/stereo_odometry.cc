@@ -81,7 +81,7 @@ StereoOdometry::Matches StereoOdometry::MatchLocalMap(const StereoFrame& frame,
 }
 
 Pose3 StereoOdometry::RobustStart(const Matches& matches, const StereoFrame& frame,
-                                  const Pose3& predicted, int* pnp_inliers) const {
+                                  const Pose3& predicted_cam_from_ref, int* pnp_inliers) const {
   std::vector<Vec3> points;
   std::vector<Vec2> pixels;
   for (size_t i = 0; i < matches.features.size(); ++i) {
@@ -90,13 +90,14 @@ Pose3 StereoOdometry::RobustStart(const Matches& matches, const StereoFrame& fra
   }
   const PnpResult pnp = SolvePnpUsac(points, pixels, rig_.left, options_.pnp);
   *pnp_inliers = int(pnp.inliers.size());
-  if (!pnp.ok) return predicted;
+  if (!pnp.ok) return predicted_cam_from_ref;
   // Start from whichever pose explains more matches: the prediction is the better start when
   // the matches are few or PnP found a degenerate solution.
   const double threshold = options_.pnp.threshold_px;
   const int with_pnp = CountWithin(points, pixels, rig_.left, pnp.cam_from_ref, threshold);
-  const int with_prediction = CountWithin(points, pixels, rig_.left, predicted, threshold);
-  return with_pnp > with_prediction ? pnp.cam_from_ref : predicted;
+  const int with_prediction =
+      CountWithin(points, pixels, rig_.left, predicted_cam_from_ref, threshold);
+  return with_pnp > with_prediction ? pnp.cam_from_ref : predicted_cam_from_ref;
 }
 
 void StereoOdometry::Restart(const StereoFrame& frame, const Pose3& ref_from_cam,
@@ -158,7 +159,7 @@ void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
     frames_since_keyframe_ = 0;
     result->timings.keyframe_ms = MsSince(start);
   }
-  velocity_ = last_ref_from_cam_.inverse() * result->ref_from_cam;
+  previous_cam_from_cam_ = last_ref_from_cam_.inverse() * result->ref_from_cam;
   last_ref_from_cam_ = result->ref_from_cam;
 }
 
@@ -174,7 +175,7 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     Restart(frame, Pose3::Identity(), usable, &result);
     return result;
   }
-  const Pose3 predicted_ref_from_cam = last_ref_from_cam_ * velocity_;
+  const Pose3 predicted_ref_from_cam = last_ref_from_cam_ * previous_cam_from_cam_;
   if (restarted_blind_) {
     // The last restart found too few points (a blank view): start again from this frame at
     // the predicted pose; the loss was already reported.

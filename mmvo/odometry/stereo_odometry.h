@@ -62,8 +62,9 @@ class StereoOdometry {
   };
   Matches MatchLocalMap(const StereoFrame& frame, const Pose3& cam_from_ref,
                         const std::vector<uint8_t>& usable, int* visible);
-  Pose3 RobustStart(const Matches& matches, const StereoFrame& frame, const Pose3& predicted,
-                    int* pnp_inliers) const;
+  // cam_from_ref from PnP or predicted_cam_from_ref, whichever explains more matches.
+  Pose3 RobustStart(const Matches& matches, const StereoFrame& frame,
+                    const Pose3& predicted_cam_from_ref, int* pnp_inliers) const;
   // Motion-only BA from *cam_from_ref; returns the inliers and counts them into result.
   std::vector<TrackedFeature> RefinePose(const Matches& matches, const StereoFrame& frame,
                                          Pose3* cam_from_ref, TrackResult* result);
@@ -80,7 +81,9 @@ class StereoOdometry {
   bool started_ = false;
   bool restarted_blind_ = false;  // the last restart found too few points to track against
   Pose3 last_ref_from_cam_ = Pose3::Identity();
-  Pose3 velocity_ = Pose3::Identity();  // last_cam_from_cam over the previous frame step
+  // The constant-velocity model: previous_cam_from_cam of the last frame step (maps a point
+  // from the camera of the last frame tracked into the camera of the frame before it).
+  Pose3 previous_cam_from_cam_ = Pose3::Identity();
   int frames_since_keyframe_ = 0;
 };
 

@@ -86,9 +86,9 @@ class LeadBox : public Motion {
     positions_.resize(cells + 1);
     yaws_.resize(cells + 1);
     for (size_t j = 0; j <= cells; ++j) {
-      const Pose3 pose = robot.PoseAtDistance(j * grid_m_);
-      positions_[j] = pose.translation().head<2>();
-      const double yaw = YawOf(pose);
+      const Pose3 world_from_base = robot.PoseAtDistance(j * grid_m_);
+      positions_[j] = world_from_base.translation().head<2>();
+      const double yaw = YawOf(world_from_base);
       yaws_[j] = j == 0 ? yaw : yaws_[j - 1] + WrapAngle(yaw - yaws_[j - 1]);  // unwrapped
     }
     const double probe = std::min(0.05, length_m_);

@@ -71,9 +71,10 @@ class Sweep {
   std::optional<Overlap> At(double t, const RobotMotion& robot,
                             const std::vector<const Motion*>& movers,
                             const CollisionCheckOptions& o) {
-    Pose3 base = robot.PoseAt(t);
-    base.translation().z() += robot_height_ / 2;  // the box stands on the floor
-    objects_[robot_]->setWorldTransform(ToBullet(base));
+    // The robot's box stands on the floor: its centre is half its height above the base.
+    Pose3 world_from_robot_box = robot.PoseAt(t);  // world_from_base
+    world_from_robot_box.translation().z() += robot_height_ / 2;
+    objects_[robot_]->setWorldTransform(ToBullet(world_from_robot_box));
     for (size_t k = 0; k < movers.size(); ++k) {
       objects_[movers_[k]]->setWorldTransform(ToBullet(movers[k]->PoseAt(t)));
     }

@@ -30,9 +30,10 @@ class Follow : public btMotionState {
   Follow(const Motion* motion, double lift_m, const double* time_s)
       : motion_(motion), lift_m_(lift_m), time_s_(time_s) {}
   void getWorldTransform(btTransform& transform) const override {
-    Pose3 pose = motion_->PoseAt(*time_s_);
-    pose.translation().z() += lift_m_;
-    transform = ToBullet(pose);
+    // world_from_body (base or object) lifted to the centre of the body's box.
+    Pose3 world_from_box = motion_->PoseAt(*time_s_);
+    world_from_box.translation().z() += lift_m_;
+    transform = ToBullet(world_from_box);
   }
   void setWorldTransform(const btTransform&) override {}
 
@@ -113,10 +114,10 @@ class PhysicsWorld {
         std::make_unique<btBoxShape>(btVector3(m.size.x() / 2, m.size.y() / 2, m.size.z() / 2));
     btVector3 inertia(0, 0, 0);
     b.shape->calculateLocalInertia(s.mass_kg, inertia);
-    const Pose3 start(
+    const Pose3 world_from_object_start(
         Eigen::Translation3d(s.centre.x(), s.centre.y(), m.size.z() / 2 + s.drop_height_m) *
         Eigen::AngleAxisd(s.start_yaw_rad, Vec3::UnitZ()));
-    b.state = std::make_unique<btDefaultMotionState>(ToBullet(start));
+    b.state = std::make_unique<btDefaultMotionState>(ToBullet(world_from_object_start));
     btRigidBody::btRigidBodyConstructionInfo info(s.mass_kg, b.state.get(), b.shape.get(), inertia);
     info.m_friction = s.friction;
     info.m_restitution = s.restitution;
