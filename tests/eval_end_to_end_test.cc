@@ -77,4 +77,33 @@ TEST(EvalEndToEnd, KnownPerturbationsComeBack) {
   EXPECT_EQ(page.find("<script"), std::string::npos) << "self-contained, no scripts";
 }
 
+TEST(SyntheticEstimate, InvalidOptionsAreRejectedBeforeWriting) {
+  EXPECT_EQ(mmvo::testing::SyntheticEstimateOptions{}.Check(), "");
+  const fs::path out = fs::temp_directory_path() / "mmvo_synthetic_estimate_bad";
+  fs::remove_all(out);
+  auto rejected = [&](const mmvo::testing::SyntheticEstimateOptions& o, const std::string& field) {
+    EXPECT_NE(o.Check().find(field), std::string::npos) << o.Check();
+    try {
+      mmvo::testing::WriteSyntheticEstimate("no_dataset", out, o);
+      ADD_FAILURE() << "no error for bad " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "synthetic estimate options: " + o.Check());
+    }
+    EXPECT_FALSE(fs::exists(out));
+  };
+  mmvo::testing::SyntheticEstimateOptions o;
+  o.robot_offset_m = NAN;
+  rejected(o, "finite");
+  o = {}, o.body_rotation_rad = INFINITY;
+  rejected(o, "finite");
+  o = {}, o.label_offset = -1;
+  rejected(o, "label_offset");
+  o = {}, o.grid_px = 0;
+  rejected(o, "grid_px");
+  o = {}, o.corrupt_every = -2;
+  rejected(o, "corrupt_every");
+  o = {}, o.max_frames = -2;
+  rejected(o, "max_frames");
+}
+
 }  // namespace

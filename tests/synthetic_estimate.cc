@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
@@ -65,8 +66,21 @@ void WriteLabelFile(const Image16& instance, const fs::path& path,
 
 }  // namespace
 
+std::string SyntheticEstimateOptions::Check() const {
+  if (!std::isfinite(robot_offset_m) || !std::isfinite(robot_yaw_drift_deg_s) ||
+      !std::isfinite(object_offset_m) || !std::isfinite(body_rotation_rad)) {
+    return "offsets, drift and body rotation must be finite";
+  }
+  if (label_offset < 0) return "label_offset must be >= 0";
+  if (grid_px < 1) return "grid_px must be >= 1";
+  if (corrupt_every < 0) return "corrupt_every must be >= 0 (0 = none)";
+  if (max_frames < -1) return "max_frames must be >= 0, or -1 for all";
+  return "";
+}
+
 void WriteSyntheticEstimate(const fs::path& dataset, const fs::path& out,
                             const SyntheticEstimateOptions& o) {
+  CheckOptions(o, "synthetic estimate options");
   fs::remove_all(out);
   fs::create_directories(out / "labels");
   fs::create_directories(out / "objects");

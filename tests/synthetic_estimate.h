@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace mmvo::testing {
 
@@ -15,9 +16,11 @@ struct SyntheticEstimateOptions {
   int grid_px = 8;                   // features on a grid of this spacing [px]
   int corrupt_every = 20;            // every n-th feature gets a wrong label (0 = none)
   int max_frames = -1;               // label files for at most this many frames (-1 = all)
+  std::string Check() const;         // empty when valid
 };
 
-// Writes OUT/cam0.tum, OUT/objects/<label>.tum and OUT/labels/%06d.txt for the dataset.
+// Writes OUT/cam0.tum, OUT/objects/<label>.tum and OUT/labels/%06d.txt for the dataset. Throws
+// std::invalid_argument for options that Check() rejects.
 void WriteSyntheticEstimate(const std::filesystem::path& dataset, const std::filesystem::path& out,
                             const SyntheticEstimateOptions& options = {});
 

@@ -6,5 +6,5 @@ mmvo_library(mmvo_segmentation
 mmvo_test(segmentation_test
   SOURCES correspondence_test.cc hypotheses_test.cc linkage_test.cc model_selection_test.cc
     permutation_segmenter_test.cc preference_clustering_test.cc segmenter_test.cc
-    sequential_ransac_test.cc t_linkage_test.cc
+    sequential_ransac_test.cc synthetic_correspondences_test.cc t_linkage_test.cc
   DEPS mmvo_segmentation)

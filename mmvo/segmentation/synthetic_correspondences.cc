@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "mmvo/io/check_options.h"
+
 namespace mmvo {
 namespace {
 
@@ -31,7 +33,35 @@ Pose3 MotionOf(const SyntheticMotionSpec& spec) {
 
 }  // namespace
 
+std::string SyntheticMotionSpec::Check() const {
+  if (points < 1) return "points must be >= 1";
+  if (!centre.allFinite()) return "centre must be finite";
+  if (!(extent_m > 0) || !std::isfinite(extent_m)) return "extent_m must be positive and finite";
+  if (!translation.allFinite() || !rotation_axis_angle.allFinite()) {
+    return "translation and rotation_axis_angle must be finite";
+  }
+  return "";
+}
+
+std::string SyntheticSegmentationOptions::Check() const {
+  if (motions.empty()) return "motions must not be empty";
+  for (size_t m = 0; m < motions.size(); ++m) {
+    if (std::string e = motions[m].Check(); !e.empty()) {
+      return "motions[" + std::to_string(m) + "]: " + e;
+    }
+  }
+  if (!(outlier_share >= 0 && outlier_share <= 1)) return "outlier_share in [0, 1] expected";
+  if (!(sigma_at_1m >= 0) || !std::isfinite(sigma_at_1m)) {
+    return "sigma_at_1m must be >= 0 and finite";
+  }
+  if (!std::isfinite(lateral_sigma_at_1m)) {
+    return "lateral_sigma_at_1m must be finite (negative: isotropic)";
+  }
+  return "";
+}
+
 SyntheticSegmentationCase MakeSyntheticCase(const SyntheticSegmentationOptions& o) {
+  CheckOptions(o, "synthetic segmentation options");
   std::mt19937 generator(o.seed);
   SyntheticSegmentationCase result;
   int inliers = 0;

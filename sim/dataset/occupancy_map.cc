@@ -7,11 +7,25 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
+
 namespace sim {
 
 namespace fs = std::filesystem;
 
+std::string OccupancyMapOptions::Check() const {
+  if (!(resolution_m > 0) || !std::isfinite(resolution_m)) {
+    return "resolution_m must be positive and finite";
+  }
+  if (!(margin_m >= 0) || !std::isfinite(margin_m)) return "margin_m must be >= 0 and finite";
+  if (!(wall_thickness_m >= 0) || !std::isfinite(wall_thickness_m)) {
+    return "wall_thickness_m must be >= 0 and finite";
+  }
+  return "";
+}
+
 OccupancyMap RasteriseFloor(const FloorOutline& outline, const OccupancyMapOptions& options) {
+  mmvo::CheckOptions(options, "occupancy map options");
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const auto& loop : outline.loops) {
     for (const Vec2& p : loop) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "mmvo/io/image.h"
 #include "sim/world/world.h"
@@ -14,6 +15,7 @@ struct OccupancyMapOptions {
   double resolution_m = 0.05;      // cell size [m]
   double margin_m = 1.0;           // unknown border around the outline [m]
   double wall_thickness_m = 0.15;  // occupied band outside the free space [m]
+  std::string Check() const;       // empty when valid
 };
 
 struct OccupancyMap {
@@ -22,7 +24,8 @@ struct OccupancyMap {
   double origin_x = 0, origin_y = 0;  // world position of the lower-left corner of cell (0, h-1)
 };
 
-// map_server conventions: free 254, occupied 0, unknown 205.
+// map_server conventions: free 254, occupied 0, unknown 205. Throws std::invalid_argument for
+// options that Check() rejects or an empty outline.
 OccupancyMap RasteriseFloor(const FloorOutline& outline, const OccupancyMapOptions& options = {});
 // Writes folder/map.pgm and folder/map.yaml.
 void WriteOccupancyMap(const std::filesystem::path& folder, const OccupancyMap& map);

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "sim/motion/path_trajectory.h"
 #include "sim/motion/profile.h"
@@ -112,6 +114,66 @@ TEST(SmoothPath, RejectsTooFewPoints) {
   EXPECT_THROW(SmoothPath({Vec2(0, 0)}, {}, "test"), std::invalid_argument);
   EXPECT_THROW(SmoothPath({Vec2(0, 0), Vec2(0, 0)}, {}, "test"), std::invalid_argument);
   EXPECT_THROW(SmoothPath({Vec2(0, 0), Vec2(NAN, 0)}, {}, "test"), std::invalid_argument);
+}
+
+TEST(WarpClock, InvalidOptionsAreRejectedWithTheField) {
+  EXPECT_EQ(WarpClock::Options{}.Check(), "");
+  const double inf = std::numeric_limits<double>::infinity();
+  auto rejected = [](const WarpClock::Options& o, const std::string& field) {
+    EXPECT_NE(o.Check().find(field), std::string::npos) << o.Check();
+    try {
+      WarpClock clock(o);
+      ADD_FAILURE() << "no error for bad " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "warp clock options: " + o.Check());
+    }
+  };
+  WarpClock::Options o;
+  o.start_s = inf;
+  rejected(o, "start_s");
+  o = {}, o.end_s = NAN;
+  rejected(o, "end_s");
+  for (double bad : {0.0, -1.0, double(NAN)}) {
+    o = {}, o.go_s = bad;
+    rejected(o, "go_s");
+  }
+  for (double bad : {-1.0, inf}) {
+    o = {}, o.stop_s = bad;
+    rejected(o, "stop_s");
+    o = {}, o.ramp_in_s = bad;
+    rejected(o, "ramp_in_s");
+    o = {}, o.ramp_out_s = bad;
+    rejected(o, "ramp_in_s and ramp_out_s");
+  }
+}
+
+TEST(SmoothPath, InvalidOptionsAreRejectedWithTheField) {
+  EXPECT_EQ(SmoothPath::Options{}.Check(), "");
+  auto rejected = [](const SmoothPath::Options& o, const std::string& field) {
+    EXPECT_NE(o.Check().find(field), std::string::npos) << o.Check();
+    try {
+      SmoothPath path({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)}, o, "mover 'a'");
+      ADD_FAILURE() << "no error for bad " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "mover 'a': smooth path options: " + o.Check());
+    }
+  };
+  for (double bad : {0.0, -0.1, double(NAN)}) {
+    SmoothPath::Options o;
+    o.max_deviation_m = bad;
+    rejected(o, "max_deviation_m");
+    o = {}, o.max_tangent_m = bad;
+    rejected(o, "max_tangent_m");
+  }
+  for (double bad : {-0.1, 3.2, double(NAN)}) {
+    SmoothPath::Options o;
+    o.pivot_above_rad = bad;
+    rejected(o, "pivot_above_rad");
+  }
+  // Infinite limits are valid: no limit.
+  SmoothPath::Options unlimited;
+  unlimited.max_deviation_m = unlimited.max_tangent_m = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(unlimited.Check(), "");
 }
 
 TEST(PathTrajectory, TurnOnTheSpotFirst) {

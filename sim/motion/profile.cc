@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mmvo/io/check_options.h"
+
 namespace sim::motion {
 
 double Smoothstep(double x) {
@@ -50,7 +52,20 @@ double TrapezoidProfile::Speed(double t) const {
   return accel_ * (duration_ - t);
 }
 
-WarpClock::WarpClock(const Options& options) : options_(options) {}
+std::string WarpClock::Options::Check() const {
+  if (!std::isfinite(start_s)) return "start_s must be finite";
+  if (std::isnan(end_s)) return "end_s must be a number (infinity: never)";
+  if (!(go_s > 0)) return "go_s must be positive (infinity: one go phase)";
+  if (!(stop_s >= 0) || !std::isfinite(stop_s)) return "stop_s must be >= 0 and finite";
+  if (!(ramp_in_s >= 0 && ramp_out_s >= 0) || !std::isfinite(ramp_in_s + ramp_out_s)) {
+    return "ramp_in_s and ramp_out_s must be >= 0 and finite";
+  }
+  return "";
+}
+
+WarpClock::WarpClock(const Options& options) : options_(options) {
+  mmvo::CheckOptions(options, "warp clock options");
+}
 
 WarpClock::Phase WarpClock::PhaseAt(double t) const {
   const double total = options_.end_s - options_.start_s;

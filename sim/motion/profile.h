@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <string>
 
 namespace sim::motion {
 
@@ -45,14 +46,16 @@ class TrapezoidProfile {
 class WarpClock {
  public:
   struct Options {
-    double start_s = 0;
-    double end_s = std::numeric_limits<double>::infinity();
-    double go_s = std::numeric_limits<double>::infinity();
-    double stop_s = 0;
-    double ramp_in_s = 0;
-    double ramp_out_s = 0;
+    double start_s = 0;                                      // the clock starts [s]
+    double end_s = std::numeric_limits<double>::infinity();  // and stops for good [s]
+    double go_s = std::numeric_limits<double>::infinity();   // length of a go phase [s]
+    double stop_s = 0;                                       // length of a stop phase [s]
+    double ramp_in_s = 0;                                    // rate 0 -> 1 at a go start [s]
+    double ramp_out_s = 0;                                   // rate 1 -> 0 at a go end [s]
+    std::string Check() const;                               // empty when valid
   };
   WarpClock() = default;
+  // Throws std::invalid_argument for options that Check() rejects.
   explicit WarpClock(const Options& options);
   // Local time [s]: 0 up to start_s, then advancing at most as fast as t.
   double Tau(double t) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "sim/motion/profile.h"
 
 namespace sim::motion {
@@ -59,8 +60,17 @@ std::vector<Vec2> MergeDuplicates(const std::vector<Vec2>& waypoints) {
 
 }  // namespace
 
+std::string SmoothPath::Options::Check() const {
+  if (!(max_deviation_m > 0)) return "max_deviation_m must be positive";
+  if (!(max_tangent_m > 0)) return "max_tangent_m must be positive";
+  if (!(pivot_above_rad >= 0 && pivot_above_rad <= M_PI))
+    return "pivot_above_rad in [0, pi] expected";
+  return "";
+}
+
 SmoothPath::SmoothPath(const std::vector<Vec2>& waypoints, const Options& options,
                        const std::string& what) {
+  mmvo::CheckOptions(options, what + ": smooth path options");
   std::vector<Vec2> points;
   try {
     points = MergeDuplicates(waypoints);

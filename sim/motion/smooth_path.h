@@ -34,11 +34,13 @@ class SmoothPath {
     double max_deviation_m = 0.1;
     // Largest distance from a waypoint to where its blend starts [m].
     double max_tangent_m = std::numeric_limits<double>::infinity();
-    // Corners that turn by more than this become pivots [rad].
+    // Corners that turn by more than this become pivots [rad], in [0, pi].
     double pivot_above_rad = 0.75 * M_PI;
+    std::string Check() const;  // empty when valid
   };
 
-  // Throws std::invalid_argument (prefixed with `what`) unless there are two distinct waypoints.
+  // Throws std::invalid_argument (prefixed with `what`) unless there are two distinct waypoints
+  // and the options pass Check().
   SmoothPath(const std::vector<Vec2>& waypoints, const Options& options, const std::string& what);
 
   double Length() const { return length_; }
