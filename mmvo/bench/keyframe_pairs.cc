@@ -7,6 +7,7 @@
 
 #include "mmvo/frontend/descriptor_matcher.h"
 #include "mmvo/frontend/stereo_frame.h"
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
 #include "mmvo/io/input_error.h"
@@ -169,7 +170,7 @@ std::string KeyframePairOptions::Check() const {
 std::vector<SegmentationCase> KeyframePairCases(const fs::path& dataset,
                                                 const KeyframePairOptions& o,
                                                 const std::function<void(int, int)>& progress) {
-  if (std::string e = o.Check(); !e.empty()) throw std::invalid_argument("key-frame pairs: " + e);
+  CheckOptions(o, "key-frame pairs");
   const StereoSequence sequence(dataset);
   const Truth truth = ReadTruth(dataset, sequence.size());
   const StereoFrontend frontend(sequence.rig(), FrontendOptions{});

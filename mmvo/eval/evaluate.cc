@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/input_error.h"
@@ -63,9 +63,7 @@ std::vector<LabelledFrame> ReadFrames(const fs::path& dataset, const fs::path& e
 
 Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
                     const EvaluationOptions& options) {
-  if (const std::string error = options.Check(); !error.empty()) {
-    throw std::invalid_argument("eval options: " + error);
-  }
+  CheckOptions(options, "eval options");
   Evaluation e;
   e.dataset = dataset.string();
   e.estimate = estimate.string();

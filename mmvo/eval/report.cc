@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "mmvo/eval/svg_plot.h"
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
@@ -193,9 +194,7 @@ std::string ReportOptions::Check() const {
 
 void WriteReport(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
                  const fs::path& directory, const ReportOptions& options) {
-  if (const std::string error = options.Check(); !error.empty()) {
-    throw std::invalid_argument("report options: " + error);
-  }
+  CheckOptions(options, "report options");
   const EstimateFolder folder = ReadEstimateFolder(estimate);
   std::string images;
   for (int k = 0; k < options.image_count && e.frames > 0; ++k) {

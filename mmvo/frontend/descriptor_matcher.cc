@@ -1,6 +1,6 @@
 #include "mmvo/frontend/descriptor_matcher.h"
 
-#include <stdexcept>
+#include "mmvo/io/check_options.h"
 
 namespace mmvo {
 namespace {
@@ -38,7 +38,7 @@ std::string DescriptorMatchOptions::Check() const {
 
 std::vector<FeatureMatch> MatchFeatures(const StereoFrame& from, const StereoFrame& to,
                                         const DescriptorMatchOptions& o) {
-  if (std::string e = o.Check(); !e.empty()) throw std::invalid_argument("MatchFeatures: " + e);
+  CheckOptions(o, "MatchFeatures");
   std::vector<FeatureMatch> matches;
   for (int i = 0; i < int(from.features.size()); ++i) {
     if (!from.features[i].HasStereo()) continue;

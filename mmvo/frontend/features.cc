@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <opencv2/features2d.hpp>
-#include <stdexcept>
+
+#include "mmvo/io/check_options.h"
 
 namespace mmvo {
 namespace {
@@ -45,9 +46,7 @@ std::string FeatureOptions::Check() const {
 }
 
 DetectionResult DetectFeatures(const Image8& image, const FeatureOptions& options) {
-  if (const std::string error = options.Check(); !error.empty()) {
-    throw std::invalid_argument("feature options: " + error);
-  }
+  CheckOptions(options, "feature options");
   const cv::Mat mat(image.height, image.width, CV_8U, const_cast<uint8_t*>(image.pixels.data()));
   DetectionResult result;
   int threshold = options.fast_threshold;

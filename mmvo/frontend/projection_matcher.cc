@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
+
 namespace mmvo {
 
 std::string ProjectionMatchOptions::Check() const {
@@ -17,7 +19,7 @@ std::vector<int> MatchByProjection(const StereoFrame& frame,
                                    const std::vector<ProjectedPoint>& points,
                                    const ProjectionMatchOptions& o,
                                    const std::vector<uint8_t>* usable) {
-  if (std::string e = o.Check(); !e.empty()) throw std::invalid_argument("matching: " + e);
+  CheckOptions(o, "matching");
   if (usable && usable->size() != frame.features.size()) {
     throw std::invalid_argument("MatchByProjection: one usable flag per feature expected");
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/stopwatch.h"
 
 namespace mmvo {
@@ -61,9 +62,7 @@ std::string FrontendOptions::Check() const {
 
 StereoFrontend::StereoFrontend(const StereoRig& rig, const FrontendOptions& options)
     : rig_(rig), options_(options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("frontend options: " + e);
-  }
+  CheckOptions(options, "frontend options");
 }
 
 StereoFrame StereoFrontend::Process(const Image8& left, const Image8& right, int index,

@@ -6,7 +6,8 @@
 #include <emmintrin.h>
 #endif
 #include <limits>
-#include <stdexcept>
+
+#include "mmvo/io/check_options.h"
 
 namespace mmvo {
 namespace {
@@ -105,9 +106,7 @@ std::string StereoMatchOptions::Check() const {
 std::vector<StereoMatch> MatchStereo(const Image8& left, const Image8& right,
                                      const std::vector<Feature>& features, const StereoRig& rig,
                                      const StereoMatchOptions& o) {
-  if (const std::string error = o.Check(); !error.empty()) {
-    throw std::invalid_argument("stereo options: " + error);
-  }
+  CheckOptions(o, "stereo options");
   std::vector<StereoMatch> matches;
   const int r = o.patch_radius;
   for (int i = 0; i < int(features.size()); ++i) {

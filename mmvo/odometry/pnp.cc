@@ -4,6 +4,8 @@
 #include <opencv2/core/eigen.hpp>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
+
 namespace mmvo {
 
 std::string PnpOptions::Check() const {
@@ -15,7 +17,7 @@ std::string PnpOptions::Check() const {
 
 PnpResult SolvePnpUsac(const std::vector<Vec3>& points_ref, const std::vector<Vec2>& pixels,
                        const PinholeCamera& camera, const PnpOptions& o) {
-  if (std::string e = o.Check(); !e.empty()) throw std::invalid_argument("pnp: " + e);
+  CheckOptions(o, "pnp");
   if (points_ref.size() != pixels.size()) {
     throw std::invalid_argument("SolvePnpUsac: one pixel per point expected");
   }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/stopwatch.h"
 
 namespace mmvo {
@@ -39,9 +40,7 @@ std::string OdometryOptions::Check() const {
 
 StereoOdometry::StereoOdometry(const StereoRig& rig, const OdometryOptions& options)
     : rig_(rig), options_(options), map_(options.map) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("odometry options: " + e);
-  }
+  CheckOptions(options, "odometry options");
 }
 
 StereoOdometry::Matches StereoOdometry::MatchLocalMap(const StereoFrame& frame,

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mmvo/io/atomic_dir.h"
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/stopwatch.h"
 #include "mmvo/io/text_file.h"
@@ -89,9 +90,7 @@ nlohmann::json ClassicRunSummary::Json(const RunOptions& options,
 
 ClassicRunSummary RunClassic(const StereoSequence& sequence, const std::filesystem::path& output,
                              const RunOptions& options, const ClassicRunRequest& request) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("run options: " + e);
-  }
+  CheckOptions(options, "run options");
   if (request.max_frames == 0) throw std::invalid_argument("RunClassic: max_frames must not be 0");
   const int frames =
       request.max_frames < 0 ? sequence.size() : std::min(request.max_frames, sequence.size());

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <nanoflann.hpp>
-#include <stdexcept>
+
+#include "mmvo/io/check_options.h"
 
 namespace mmvo {
 namespace {
@@ -85,9 +86,7 @@ std::vector<std::vector<int>> NearestNeighbours(std::span<const Correspondence> 
 HypothesisSampler::HypothesisSampler(std::span<const Correspondence> correspondences,
                                      const HypothesisSamplingOptions& options)
     : c_(correspondences), options_(options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("hypothesis sampling options: " + e);
-  }
+  CheckOptions(options, "hypothesis sampling options");
   // Every point's nearest neighbours, once: draws over all points use them.
   neighbours_ = NearestNeighbours(c_, options.neighbours);
 }

@@ -2,8 +2,8 @@
 
 #include <bit>
 #include <cstdint>
-#include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/segmentation/linkage.h"
 #include "mmvo/segmentation/permutation_segmenter.h"
 
@@ -51,9 +51,7 @@ std::string JLinkageOptions::Check() const {
 }
 
 JLinkage::JLinkage(const JLinkageOptions& options) : options_(options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("J-Linkage options: " + e);
-  }
+  CheckOptions(options, "J-Linkage options");
 }
 
 Segmentation JLinkage::Segment(std::span<const Correspondence> input) const {

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/segmentation/hypotheses.h"
 
 namespace mmvo {
@@ -375,9 +376,7 @@ Segmentation SelectModels(std::span<const Correspondence> c,
                           const std::vector<std::vector<int>>& clusters,
                           const ModelSelectionOptions& o,
                           std::span<const std::vector<int>> neighbours) {
-  if (std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("model selection options: " + e);
-  }
+  CheckOptions(o, "model selection options");
   CheckNeighbours(neighbours, c.size());
   std::vector<FittedMotion> motions;
   for (const std::vector<int>& cluster : clusters) {

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <iterator>
 #include <limits>
-#include <stdexcept>
 #include <tuple>
+
+#include "mmvo/io/check_options.h"
 
 namespace mmvo {
 
@@ -26,9 +27,7 @@ std::string PermutationSegmenterOptions::Check() const {
 
 PermutationSegmenter::PermutationSegmenter(const PermutationSegmenterOptions& options)
     : options_(options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("permutation segmenter options: " + e);
-  }
+  CheckOptions(options, "permutation segmenter options");
 }
 
 namespace {

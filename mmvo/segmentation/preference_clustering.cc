@@ -7,6 +7,8 @@
 #include <queue>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
+
 namespace mmvo {
 namespace {
 
@@ -267,9 +269,7 @@ double PreferenceSimilarity(std::span<const int> a, std::span<const int> b, int 
 std::vector<std::vector<int>> ClusterPreferences(const std::vector<std::vector<int>>& preferences,
                                                  int hypotheses,
                                                  const PreferenceClusteringOptions& options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("preference clustering options: " + e);
-  }
+  CheckOptions(options, "preference clustering options");
   const std::vector<Edge> edges = SimilarityGraph(preferences, hypotheses, options);
   const std::vector<int> core = Cores(int(preferences.size()), edges, options.core_similarity);
   return CentroidLinkage(preferences, hypotheses, core, edges).Run(options.link_similarity);

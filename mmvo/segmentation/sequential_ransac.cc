@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <limits>
 #include <random>
-#include <stdexcept>
+
+#include "mmvo/io/check_options.h"
 
 namespace mmvo {
 namespace {
@@ -33,9 +34,7 @@ std::string SequentialRansacOptions::Check() const {
 }
 
 SequentialRansac::SequentialRansac(const SequentialRansacOptions& options) : options_(options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("sequential RANSAC options: " + e);
-  }
+  CheckOptions(options, "sequential RANSAC options");
 }
 
 Segmentation SequentialRansac::Segment(std::span<const Correspondence> c) const {

@@ -1,9 +1,9 @@
 #include "mmvo/segmentation/t_linkage.h"
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
+#include "mmvo/io/check_options.h"
 #include "mmvo/segmentation/linkage.h"
 #include "mmvo/segmentation/permutation_segmenter.h"
 
@@ -43,9 +43,7 @@ std::string TLinkageOptions::Check() const {
 }
 
 TLinkage::TLinkage(const TLinkageOptions& options) : options_(options) {
-  if (std::string e = options.Check(); !e.empty()) {
-    throw std::invalid_argument("T-Linkage options: " + e);
-  }
+  CheckOptions(options, "T-Linkage options");
 }
 
 Segmentation TLinkage::Segment(std::span<const Correspondence> input) const {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "sim/dataset/simulate.h"
 #include "sim/raster/gl_draw.h"
 #include "sim/raster/osmesa_view.h"
@@ -74,9 +74,7 @@ mmvo::ImageRgb RenderOverview(const Scenario& scenario, const OverviewOptions& o
 
 mmvo::ImageRgb RenderOverview(const Scenario& scenario, const FrameSource& source,
                               const OverviewOptions& o) {
-  if (const std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("overview options: " + e);
-  }
+  mmvo::CheckOptions(o, "overview options");
   const World& world = source.world();
   Bounds bounds;
   for (const auto& loop : world.outline.loops) {

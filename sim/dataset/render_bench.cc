@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "sim/source/frame_source.h"
 
 namespace sim {
@@ -67,9 +67,7 @@ std::string RenderBenchOptions::Check() const {
 }
 
 RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions& options) {
-  if (const std::string error = options.Check(); !error.empty()) {
-    throw std::invalid_argument("bench render options: " + error);
-  }
+  mmvo::CheckOptions(options, "bench render options");
   RenderBenchResult r;
   r.width = scenario.camera.width;
   r.height = scenario.camera.height;

@@ -5,10 +5,10 @@
 #include <tbb/task_group.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <thread>
 
 #include "mmvo/io/atomic_dir.h"
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/frame_files.h"
 #include "sim/dataset/dataset_writer.h"
 #include "sim/dataset/lidar_writer.h"
@@ -57,9 +57,7 @@ std::string SimulateOptions::Check() const {
 
 SimulateSummary Simulate(const Scenario& scenario_in, const fs::path& output,
                          const SimulateOptions& options) {
-  if (const std::string error = options.Check(); !error.empty()) {
-    throw std::invalid_argument("simulate options: " + error);
-  }
+  mmvo::CheckOptions(options, "simulate options");
   Scenario scenario = scenario_in;
   if (options.seed) scenario.seed = *options.seed;
   const int threads = options.threads > 0 ? options.threads

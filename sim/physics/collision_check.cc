@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "mmvo/io/check_options.h"
 #include "sim/physics/physics_movers.h"
 #include "sim/scenario/scenario_yaml.h"
 
@@ -154,9 +155,7 @@ std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
                                    const RobotMotion& robot,
                                    const std::vector<const Motion*>& movers,
                                    const CollisionCheckOptions& o) {
-  if (const std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("collision check options: " + e);
-  }
+  mmvo::CheckOptions(o, "collision check options");
   if (movers.size() != scenario.movers.size()) {
     throw std::invalid_argument("FindOverlap: one motion per scenario mover expected");
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
+
 namespace sim {
 namespace {
 
@@ -180,9 +182,7 @@ Pose3 RecordedMotion::PoseAt(double t) const {
 std::vector<std::unique_ptr<Motion>> SimulatePhysicsMovers(
     const Scenario& scenario, const World& world, const RobotMotion& robot,
     const std::vector<const Motion*>& scripted, const PhysicsOptions& o) {
-  if (const std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("physics options: " + e);
-  }
+  mmvo::CheckOptions(o, "physics options");
   if (scripted.size() != scenario.movers.size()) {
     throw std::invalid_argument("SimulatePhysicsMovers: one slot per scenario mover expected");
   }

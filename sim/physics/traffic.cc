@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
 #include "sim/motion/motion.h"
 #include "sim/texture/texture.h"
 #include "sim/world/floor_outline.h"
@@ -141,9 +142,7 @@ std::string TrafficOptions::Check() const {
 
 Scenario GenerateTraffic(const Scenario& base, const TrafficOptions& o,
                          const std::function<void(int, int)>& progress) {
-  if (const std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("traffic options: " + e);
-  }
+  mmvo::CheckOptions(o, "traffic options");
   if (base.floor_plan.corridors.empty()) {
     throw std::invalid_argument("traffic: the base scenario has no corridor to drive in");
   }
