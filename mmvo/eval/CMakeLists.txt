@@ -4,5 +4,5 @@ mmvo_library(mmvo_eval
   DEPS mmvo_io mmvo_geometry nlohmann_json::nlohmann_json)
 mmvo_test(eval_test
   SOURCES robot_metrics_test.cc object_metrics_test.cc segmentation_metrics_test.cc
-          evaluate_test.cc hungarian_test.cc
+          evaluate_test.cc hungarian_test.cc report_test.cc
   DEPS mmvo_eval)

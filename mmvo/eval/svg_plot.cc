@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 namespace mmvo {
 namespace {
@@ -28,15 +30,30 @@ double TickStep(double span) {
 }  // namespace
 
 SvgPlot::SvgPlot(int width, int height, std::string x_label, std::string y_label)
-    : width_(width), height_(height), x_label_(std::move(x_label)), y_label_(std::move(y_label)) {}
+    : width_(width), height_(height), x_label_(std::move(x_label)), y_label_(std::move(y_label)) {
+  if (width <= 2 * kMargin || height <= 2 * kMargin) {
+    throw std::invalid_argument("SvgPlot: " + std::to_string(width) + " x " +
+                                std::to_string(height) + " px leaves no plot inside the " +
+                                std::to_string(kMargin) + " px margins");
+  }
+}
 
 void SvgPlot::Extend(const std::vector<double>& x, const std::vector<double>& y) {
+  for (const std::vector<double>* values : {&x, &y}) {
+    for (double v : *values) {
+      if (!std::isfinite(v)) throw std::invalid_argument("SvgPlot: non-finite data");
+    }
+  }
   for (double v : x) x_min_ = std::min(x_min_, v), x_max_ = std::max(x_max_, v);
   for (double v : y) y_min_ = std::min(y_min_, v), y_max_ = std::max(y_max_, v);
 }
 
 void SvgPlot::AddLine(const std::vector<double>& x, const std::vector<double>& y,
                       const std::string& colour, bool dashed, const std::string& legend) {
+  if (x.size() != y.size()) {
+    throw std::invalid_argument("SvgPlot::AddLine: " + std::to_string(x.size()) + " x for " +
+                                std::to_string(y.size()) + " y values ('" + legend + "')");
+  }
   Extend(x, y);
   lines_.push_back({x, y, colour, legend, dashed});
 }

@@ -9,10 +9,15 @@ namespace mmvo {
 
 class SvgPlot {
  public:
+  // width x height pixels, of which a 48 px margin on every side frames the plot box; throws
+  // std::invalid_argument unless both leave a box of at least 1 px.
   SvgPlot(int width, int height, std::string x_label, std::string y_label);
-  // Grows the data range to include the points (call for every series before drawing).
+  // Grows the data range to include the points (call for every series before drawing). Throws
+  // std::invalid_argument for a non-finite value.
   void Extend(const std::vector<double>& x, const std::vector<double>& y);
   void SetEqualAspect(bool equal) { equal_aspect_ = equal; }
+  // A polyline through (x[i], y[i]); throws std::invalid_argument unless x and y have the same
+  // length and finite values.
   void AddLine(const std::vector<double>& x, const std::vector<double>& y,
                const std::string& colour, bool dashed, const std::string& legend);
   // An image (data URI) drawn under the grid, covering data rectangle [x0, x1] x [y0, y1].
