@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "mmvo/eval/evaluate.h"
@@ -54,10 +55,11 @@ TEST(EvalEndToEnd, KnownPerturbationsComeBack) {
   EXPECT_NEAR(e.objects[0].metrics.rmse_rotation_deg, 0, 1e-3);
   EXPECT_NEAR(e.objects[0].metrics.motion_error_rotation_deg, 0, 1e-3);
   EXPECT_DOUBLE_EQ(e.objects[0].metrics.coverage, 1.0);
-  EXPECT_NEAR(e.segmentation.misclassification, 0.05, 0.005);
-  EXPECT_EQ(e.segmentation.false_objects, 0);
-  EXPECT_EQ(e.segmentation.missed_objects, 0);
-  EXPECT_EQ(e.segmentation.id_switches, 0);
+  ASSERT_TRUE(e.segmentation);
+  EXPECT_NEAR(e.segmentation->misclassification, 0.05, 0.005);
+  EXPECT_EQ(e.segmentation->false_objects, 0);
+  EXPECT_EQ(e.segmentation->missed_objects, 0);
+  EXPECT_EQ(e.segmentation->id_switches, 0);
   EXPECT_EQ(e.frames_with_labels, kFrames);
   EXPECT_NE(e.Table().find("Object_4"), std::string::npos) << e.Table();
 
@@ -75,6 +77,47 @@ TEST(EvalEndToEnd, KnownPerturbationsComeBack) {
       << "left images are embedded";
   EXPECT_NE(page.find("Object_4"), std::string::npos);
   EXPECT_EQ(page.find("<script"), std::string::npos) << "self-contained, no scripts";
+  EXPECT_EQ(page.find("not evaluated"), std::string::npos);
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The same estimate without labels/: the robot's figures stay, the mover is missed, and the
+// segmentation is "not evaluated" everywhere (table, JSON, report), never a perfect score.
+TEST(EvalEndToEnd, WithoutLabelsTheSegmentationIsNotEvaluated) {
+  const fs::path dataset = SimulatedDataset();
+  const fs::path estimate = MadeEstimate(dataset);
+  const mmvo::Evaluation with_labels = mmvo::Evaluate(dataset, estimate);
+  fs::remove_all(estimate / "labels");
+  const mmvo::Evaluation e = mmvo::Evaluate(dataset, estimate);
+  EXPECT_EQ(e.robot.rmse_position_m, with_labels.robot.rmse_position_m);
+  EXPECT_EQ(e.robot.rpe_rotation_deg, with_labels.robot.rpe_rotation_deg);
+  EXPECT_FALSE(e.segmentation);
+  ASSERT_EQ(e.objects.size(), 1u);
+  EXPECT_EQ(e.objects[0].label, -1);
+  EXPECT_NE(e.Table().find("segmentation: not evaluated (no labels/)"), std::string::npos)
+      << e.Table();
+  EXPECT_EQ(e.Table().find("misclassified"), std::string::npos) << e.Table();
+
+  const fs::path report = fs::temp_directory_path() / "mmvo_eval_e2e_report_no_labels";
+  fs::remove_all(report);
+  mmvo::WriteReport(e, dataset, estimate, report);
+  const std::string page = Slurp(report / "index.html");
+  EXPECT_NE(page.find("segmentation: not evaluated (no labels/)"), std::string::npos);
+  EXPECT_NE(page.find("<h2>Segmentation</h2><p>not evaluated (no labels/)</p>"), std::string::npos);
+  EXPECT_EQ(page.find("<figure>"), std::string::npos) << "no labelled images without labels";
+  const nlohmann::json j = nlohmann::json::parse(Slurp(report / "eval.json"));
+  for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
+                          "features", "frames_to_detect"}) {
+    EXPECT_TRUE(j["segmentation"][key].is_null()) << key;
+  }
+  EXPECT_EQ(j["segmentation"]["not_evaluated"], "no labels/");
+  EXPECT_EQ(j["frames_with_labels"], 0);
 }
 
 TEST(SyntheticEstimate, InvalidOptionsAreRejectedBeforeWriting) {

@@ -59,6 +59,15 @@ std::vector<LabelledFrame> ReadFrames(const fs::path& dataset, const fs::path& e
   return frames;
 }
 
+// Why there is nothing to evaluate the labels against, or "" when there is.
+std::string NotEvaluatedBecause(const std::vector<LabelledFrame>& frames, const fs::path& estimate,
+                                int frames_with_labels) {
+  if (frames.empty()) return "no gt/instance_0/ in the dataset";
+  if (!fs::is_directory(estimate / "labels")) return "no labels/";
+  if (frames_with_labels == 0) return "no labels/ file for a frame of gt/instance_0/";
+  return "";
+}
+
 }  // namespace
 
 Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
@@ -76,10 +85,19 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
   e.frames = int(truth.size());
   e.robot = EvaluateTrajectory(truth, folder.cam0, options.match);
   const std::vector<LabelledFrame> frames = ReadFrames(dataset, estimate, truth, e);
-  e.segmentation = EvaluateSegmentation(frames);
-  std::map<int, int> label_of_mover;
-  for (const auto& [label, id] : e.segmentation.instance_of_label) {
-    if (id != 0) label_of_mover[id] = label;
+  e.segmentation_not_evaluated = NotEvaluatedBecause(frames, estimate, e.frames_with_labels);
+  std::map<int, int> label_of_mover;  // no label for any mover without a segmentation
+  if (e.segmentation_not_evaluated.empty()) {
+    e.segmentation = EvaluateSegmentation(frames);
+    if (e.segmentation->features == 0) {
+      e.segmentation.reset();
+      e.segmentation_not_evaluated =
+          "no labelled feature to compare (empty label files, or all on instance boundaries)";
+    } else {
+      for (const auto& [label, id] : e.segmentation->instance_of_label) {
+        if (id != 0) label_of_mover[id] = label;
+      }
+    }
   }
   for (const auto& [id, trajectory] : TruthObjects(dataset)) {
     ObjectEvaluation object;

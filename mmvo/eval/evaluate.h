@@ -1,11 +1,12 @@
 // `mmvo eval DATASET ESTIMATE`: reads the ground truth of a dataset folder and an estimate folder
 // (docs/formats.md) and computes the metrics of docs/metrics.md:
-// the robot (gt/cam0.tum against cam0.tum), the segmentation (labels/ against gt/instance_0/),
-// and every object whose label the segmentation matched to a ground-truth mover
-// (objects/<label>.tum against gt/objects/<id>.tum).
+// the robot (gt/cam0.tum against cam0.tum), the segmentation (labels/ against gt/instance_0/,
+// when both are there), and every object whose label the segmentation matched to a ground-truth
+// mover (objects/<label>.tum against gt/objects/<id>.tum).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,14 +33,19 @@ struct Evaluation {
   std::string scenario;  // scenario name from the dataset's meta.json, if present
   TrajectoryMetrics robot;
   std::vector<ObjectEvaluation> objects;  // one per ground-truth mover, by id
-  SegmentationMetrics segmentation;
-  int frames = 0;              // frames of the dataset
-  int frames_with_labels = 0;  // frames with a labels/%06d.txt
+  // Empty when the segmentation was not evaluated: no labelled feature fell on a frame with
+  // ground-truth instances (e.g. an estimate without labels/); never a perfect score then.
+  std::optional<SegmentationMetrics> segmentation;
+  std::string segmentation_not_evaluated;  // why segmentation is empty, e.g. "no labels/"
+  int frames = 0;                          // frames of the dataset
+  int frames_with_labels = 0;  // frames with a labels/%06d.txt and a gt/instance_0 image
 
   // Table I layout: rows position [m] / rotation [deg], a column for the robot and one per
-  // mover ("FAILED" where the run failed), then the segmentation line.
+  // mover ("FAILED" where the run failed), then the segmentation line ("not evaluated (why)"
+  // without segmentation figures).
   std::string Table() const;
-  // The machine summary (keys in docs/metrics.md).
+  // The machine summary (keys in docs/metrics.md); the segmentation's figures are null when it
+  // was not evaluated.
   std::string Json() const;
 };
 

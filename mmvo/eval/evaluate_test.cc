@@ -5,6 +5,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "mmvo/io/estimate_folder.h"
+#include "mmvo/io/frame_files.h"
+#include "mmvo/io/image.h"
+
 namespace mmvo {
 namespace {
 
@@ -46,6 +50,130 @@ TEST(Evaluate, RobotFiguresTableAndJson) {
   }
   EXPECT_NE(e.Table().find("Position [m]"), std::string::npos);
   EXPECT_NE(e.Table().find("FAILED"), std::string::npos) << "0.1 m over 1.65 m is above 5 %";
+  // No gt/instance_0: nothing to judge the segmentation by.
+  EXPECT_FALSE(e.segmentation);
+  EXPECT_NE(e.Table().find("segmentation: not evaluated (no gt/instance_0/ in the dataset)"),
+            std::string::npos)
+      << e.Table();
+  EXPECT_TRUE(j["segmentation"]["misclassification"].is_null());
+}
+
+// The hand-made dataset with instance images: 40 x 30 px, the right half mover 5 (standing at
+// x = 3 m), and the mover's trajectory; the estimate gets the same object as label 3.
+void AddInstances(const Folders& f) {
+  fs::create_directories(f.dataset / "gt" / "instance_0");
+  fs::create_directories(f.dataset / "gt" / "objects");
+  fs::create_directories(f.estimate / "objects");
+  Image16 instance(40, 30, 0);
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 20; x < 40; ++x) instance.at(x, y) = 5;
+  }
+  Trajectory object;
+  for (int i = 0; i < 100; ++i) {
+    WritePng(f.dataset / "gt" / "instance_0" / FrameFileName(i, ".png"), instance);
+    object.push_back({i / 30.0, PlanarPose(3, 0, 0.5, 0)});
+  }
+  WriteTum(f.dataset / "gt" / "objects" / "5.tum", object);
+  WriteTum(f.estimate / "objects" / "3.tum", object);
+}
+
+// Two features per frame, one on the static half (label 0) and one on the mover (label 3);
+// `wrong_every` > 0 labels the mover's feature static in every such frame.
+void WriteLabelFiles(const Folders& f, int wrong_every) {
+  fs::create_directories(f.estimate / "labels");
+  for (int i = 0; i < 100; ++i) {
+    const int mover_label = wrong_every > 0 && i % wrong_every == 0 ? 0 : 3;
+    WriteLabels(LabelPath(f.estimate, i), {{10.5, 15.5, 0}, {30.5, 15.5, mover_label}});
+  }
+}
+
+TEST(Evaluate, EstimateWithoutLabelsIsNotEvaluatedNeverPerfect) {
+  const Folders f = MakeFolders("mmvo_eval_no_labels");
+  AddInstances(f);
+  const Evaluation e = Evaluate(f.dataset, f.estimate);
+  EXPECT_FALSE(e.segmentation);
+  EXPECT_EQ(e.segmentation_not_evaluated, "no labels/");
+  EXPECT_EQ(e.frames_with_labels, 0);
+  ASSERT_EQ(e.objects.size(), 1u);
+  EXPECT_EQ(e.objects[0].label, -1) << "no labels: no label matched to the mover";
+  const std::string table = e.Table();
+  EXPECT_NE(table.find("MISSED"), std::string::npos) << table;
+  EXPECT_NE(table.find("  segmentation: not evaluated (no labels/)\n"), std::string::npos) << table;
+  EXPECT_EQ(table.find("misclassified"), std::string::npos) << table;
+  // JSON: every segmentation key is there, with null figures.
+  const nlohmann::json j = nlohmann::json::parse(e.Json());
+  for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
+                          "features", "frames_to_detect"}) {
+    ASSERT_TRUE(j["segmentation"].contains(key)) << key;
+    EXPECT_TRUE(j["segmentation"][key].is_null()) << key << ": " << j["segmentation"][key];
+  }
+  EXPECT_EQ(j["segmentation"]["not_evaluated"], "no labels/");
+
+  // An empty labels/ is no better.
+  fs::create_directories(f.estimate / "labels");
+  EXPECT_EQ(Evaluate(f.dataset, f.estimate).segmentation_not_evaluated,
+            "no labels/ file for a frame of gt/instance_0/");
+  // Nor are label files whose features all fall outside the image or on the boundary.
+  for (int i = 0; i < 100; ++i) {
+    WriteLabels(LabelPath(f.estimate, i), {{0.5, 0.5, 0}, {20.5, 10.5, 3}, {55.5, 10.5, 3}});
+  }
+  const Evaluation boundary = Evaluate(f.dataset, f.estimate);
+  EXPECT_FALSE(boundary.segmentation);
+  EXPECT_EQ(boundary.frames_with_labels, 100);
+  EXPECT_NE(boundary.segmentation_not_evaluated.find("no labelled feature"), std::string::npos);
+}
+
+TEST(Evaluate, EstimateWithLabelsHasItsFigures) {
+  const Folders f = MakeFolders("mmvo_eval_labels");
+  AddInstances(f);
+  WriteLabelFiles(f, 10);  // the mover's feature labelled static in frames 0, 10, ..., 90
+  const Evaluation e = Evaluate(f.dataset, f.estimate);
+  ASSERT_TRUE(e.segmentation);
+  EXPECT_EQ(e.segmentation_not_evaluated, "");
+  EXPECT_EQ(e.frames_with_labels, 100);
+  EXPECT_EQ(e.segmentation->features, 200);
+  // Frames 0, 10, ...: both features labelled 0, one of them on the mover: 10 of 200 wrong.
+  EXPECT_DOUBLE_EQ(e.segmentation->misclassification, 10.0 / 200);
+  EXPECT_EQ(e.segmentation->false_objects, 0);
+  EXPECT_EQ(e.segmentation->missed_objects, 0);
+  // Frame 0 misses the mover; frame 1 finds it as label 3: one frame to detect, no switch.
+  EXPECT_EQ(e.segmentation->frames_to_detect.at(5), 1);
+  EXPECT_EQ(e.segmentation->id_switches, 0);
+  ASSERT_EQ(e.objects.size(), 1u);
+  EXPECT_EQ(e.objects[0].label, 3);
+  EXPECT_EQ(e.objects[0].metrics.rmse_position_m, 0);
+  EXPECT_NE(e.Table().find("  segmentation: 5.00 % misclassified of 200 features in 100 labelled "
+                           "frames, 0 ID switches, 0 false, 0 missed objects\n"),
+            std::string::npos)
+      << e.Table();
+  const nlohmann::json j = nlohmann::json::parse(e.Json());
+  EXPECT_DOUBLE_EQ(j["segmentation"]["misclassification"].get<double>(), 0.05);
+  EXPECT_EQ(j["segmentation"]["features"], 200);
+  EXPECT_EQ(j["segmentation"]["frames_to_detect"]["5"], 1);
+  EXPECT_TRUE(j["segmentation"]["not_evaluated"].is_null());
+}
+
+TEST(Evaluate, CombinedTableSaysWhichRunsHaveNoSegmentation) {
+  const Folders with = MakeFolders("mmvo_eval_table_with");
+  AddInstances(with);
+  WriteLabelFiles(with, 0);
+  const Folders without = MakeFolders("mmvo_eval_table_without");
+  AddInstances(without);
+  const fs::path a = with.estimate.parent_path() / "a.json";
+  const fs::path b = without.estimate.parent_path() / "b.json";
+  std::ofstream(a) << Evaluate(with.dataset, with.estimate).Json();
+  std::ofstream(b) << Evaluate(without.dataset, without.estimate).Json();
+  const std::string table = CombinedTable({a, b});
+  const size_t second = table.find("hand_made", 1);
+  ASSERT_NE(second, std::string::npos) << table;
+  EXPECT_NE(table.substr(0, second).find(
+                "  segmentation: 0.00 % misclassified, 0 ID switches, 0 false, 0 missed objects\n"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.substr(second).find("  segmentation: not evaluated (no labels/)\n"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.substr(second).find("MISSED"), std::string::npos) << table;
 }
 
 TEST(Evaluate, MissingAndMalformedFilesNameTheFile) {

@@ -42,6 +42,32 @@ std::string JsonCell(const nlohmann::json& m, const char* key) {
   return Cell(m.value("failed", false), m.value(key, 0.0));
 }
 
+std::string NotEvaluated(const std::string& because) {
+  return "  segmentation: not evaluated" + (because.empty() ? "" : " (" + because + ")") + "\n";
+}
+
+// The segmentation line of a run's JSON: its figures, "not evaluated" when they are null, and
+// nothing for a JSON without a segmentation object.
+std::string JsonSegmentationLine(const nlohmann::json& j) {
+  if (!j.contains("segmentation") || !j["segmentation"].is_object()) return "";
+  const nlohmann::json& s = j["segmentation"];
+  if (!s.contains("misclassification") || !s["misclassification"].is_number()) {
+    return NotEvaluated(s.contains("not_evaluated") && s["not_evaluated"].is_string()
+                            ? s["not_evaluated"].get<std::string>()
+                            : "");
+  }
+  auto count = [&](const char* key) {
+    return s.contains(key) && s[key].is_number() ? std::to_string(s[key].get<int>()) : "?";
+  };
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "  segmentation: %.2f %% misclassified, %s ID switches, %s false, %s missed "
+                "objects\n",
+                100 * s["misclassification"].get<double>(), count("id_switches").c_str(),
+                count("false_objects").c_str(), count("missed_objects").c_str());
+  return line;
+}
+
 }  // namespace
 
 std::string CombinedTable(const std::vector<std::filesystem::path>& runs) {
@@ -62,8 +88,8 @@ std::string CombinedTable(const std::vector<std::filesystem::path>& runs) {
       position.push_back(missed ? "MISSED" : JsonCell(o, "rmse_position_m"));
       rotation.push_back(missed ? "MISSED" : JsonCell(o, "rmse_rotation_deg"));
     }
-    table +=
-        Row("Objects", names) + Row("Position [m]", position) + Row("Rotation [deg]", rotation);
+    table += Row("Objects", names) + Row("Position [m]", position) +
+             Row("Rotation [deg]", rotation) + JsonSegmentationLine(j);
   }
   return table;
 }
@@ -85,12 +111,16 @@ std::string Evaluation::Table() const {
   }
   table += Row("Objects", names) + Row("Position [m]", position) + Row("Rotation [deg]", rotation);
   std::snprintf(line, sizeof(line),
-                "  robot: ATE SE(3) %.4f m, RPE %.4f m / %.4f deg per frame, drift %.2f %%\n"
+                "  robot: ATE SE(3) %.4f m, RPE %.4f m / %.4f deg per frame, drift %.2f %%\n",
+                robot.ate_se3_m, robot.rpe_position_m, robot.rpe_rotation_deg, robot.drift_percent);
+  table += line;
+  if (!segmentation) return table + NotEvaluated(segmentation_not_evaluated);
+  const SegmentationMetrics& s = *segmentation;
+  std::snprintf(line, sizeof(line),
                 "  segmentation: %.2f %% misclassified of %d features in %d labelled frames, "
                 "%d ID switches, %d false, %d missed objects\n",
-                robot.ate_se3_m, robot.rpe_position_m, robot.rpe_rotation_deg, robot.drift_percent,
-                100 * segmentation.misclassification, segmentation.features, frames_with_labels,
-                segmentation.id_switches, segmentation.false_objects, segmentation.missed_objects);
+                100 * s.misclassification, s.features, frames_with_labels, s.id_switches,
+                s.false_objects, s.missed_objects);
   return table + line;
 }
 
@@ -126,16 +156,26 @@ std::string Evaluation::Json() const {
     j["objects"].push_back(object);
   }
   nlohmann::json& s = j["segmentation"];
-  s["misclassification"] = segmentation.misclassification;
-  s["id_switches"] = segmentation.id_switches;
-  s["false_objects"] = segmentation.false_objects;
-  s["missed_objects"] = segmentation.missed_objects;
-  s["features"] = segmentation.features;
+  if (!segmentation) {
+    // The same keys, null: no figure rather than a perfect one.
+    for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
+                            "features", "frames_to_detect"}) {
+      s[key] = nullptr;
+    }
+    s["not_evaluated"] = segmentation_not_evaluated;
+    return j.dump(2) + "\n";
+  }
+  s["misclassification"] = segmentation->misclassification;
+  s["id_switches"] = segmentation->id_switches;
+  s["false_objects"] = segmentation->false_objects;
+  s["missed_objects"] = segmentation->missed_objects;
+  s["features"] = segmentation->features;
   nlohmann::json& detect = s["frames_to_detect"];
   detect = nlohmann::json::object();
-  for (const auto& [id, frames_to] : segmentation.frames_to_detect) {
+  for (const auto& [id, frames_to] : segmentation->frames_to_detect) {
     detect[std::to_string(id)] = frames_to;
   }
+  s["not_evaluated"] = nullptr;
   return j.dump(2) + "\n";
 }
 

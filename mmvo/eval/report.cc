@@ -149,10 +149,10 @@ std::string ColourOf(const Evaluation& e, int label) {
   for (size_t k = 0; k < e.objects.size(); ++k) {
     if (e.objects[k].label == label) return kColours[1 + k % 7];
   }
-  const auto it = e.segmentation.instance_of_label.find(label);
-  return label == 0 || (it != e.segmentation.instance_of_label.end() && it->second == 0)
-             ? kColours[0]
-             : "#7f7f7f";
+  if (label == 0) return kColours[0];
+  if (!e.segmentation) return "#7f7f7f";
+  const auto it = e.segmentation->instance_of_label.find(label);
+  return it != e.segmentation->instance_of_label.end() && it->second == 0 ? kColours[0] : "#7f7f7f";
 }
 
 std::string LabelledImage(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
@@ -183,7 +183,9 @@ std::string Page(const Evaluation& e, const std::string& top, const std::string&
          (e.scenario.empty() ? e.dataset : e.scenario) + "</h1><p>dataset <code>" + e.dataset +
          "</code>, estimate <code>" + e.estimate + "</code></p><h2>Table I</h2><pre>" + e.Table() +
          "</pre><h2>Top-down view</h2>" + top + "<h2>Position error over time</h2>" + errors +
-         "<h2>Segmentation</h2>" + images + "</body></html>\n";
+         "<h2>Segmentation</h2>" +
+         (e.segmentation ? "" : "<p>not evaluated (" + e.segmentation_not_evaluated + ")</p>") +
+         images + "</body></html>\n";
 }
 
 }  // namespace
