@@ -1,6 +1,5 @@
 #include "mmvo/geometry/pose.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace mmvo {
@@ -32,8 +31,9 @@ Pose3 Interpolate(const Pose3& a, const Pose3& b, double alpha) {
 }
 
 double RotationAngle(const Mat3& rotation) {
-  const double c = std::clamp((rotation.trace() - 1.0) / 2.0, -1.0, 1.0);
-  return std::acos(c);
+  const Vec3 axial(rotation(2, 1) - rotation(1, 2), rotation(0, 2) - rotation(2, 0),
+                   rotation(1, 0) - rotation(0, 1));  // 2 sin(angle) * axis
+  return std::atan2(0.5 * axial.norm(), 0.5 * (rotation.trace() - 1.0));
 }
 
 Mat3 BaseFromOpticalRotation(double pitch_rad) {

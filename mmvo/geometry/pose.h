@@ -25,7 +25,10 @@ Mat3 AxisAngle(const Vec3& axis, double angle_rad);
 // Interpolates between two poses: slerp on rotation, linear on translation; alpha in [0, 1].
 Pose3 Interpolate(const Pose3& a, const Pose3& b, double alpha);
 
-// Angle of the rotation of a pose [rad], in [0, pi].
+// Angle of the rotation of a pose [rad], in [0, pi]: atan2(sin, cos) with the sine from the
+// skew-symmetric part (|axial vector of R - R^T| / 2) and the cosine from the trace
+// ((trace R - 1) / 2), so it keeps full relative precision near 0 (where acos of the trace
+// loses half the digits, and returns 0 below about 1e-8 rad) and near pi.
 double RotationAngle(const Mat3& rotation);
 
 // Base of a robot (x forward, y left, z up) to its optical camera frame (x right, y down,

@@ -38,5 +38,28 @@ TEST(Pose, InterpolateEndsAndMiddle) {
   EXPECT_NEAR(RotationAngle(mid.linear()), 0.5, 1e-9);
 }
 
+// The angle of a rotation against the angle it was made with, from tiny (per-frame RPE) to a
+// half turn: relative error at most 1e-12 throughout (acos of the trace gave 0 at 1e-8 rad and
+// a relative error of about 1e-8 at 0.013 deg).
+TEST(Pose, RotationAngleIsExactFromZeroToPi) {
+  const Vec3 axes[] = {Vec3::UnitX(), Vec3::UnitZ(), Vec3(1, -2, 0.5).normalized(),
+                       Vec3(-0.3, 0.4, 0.866).normalized()};
+  for (double angle :
+       {1e-12, 1e-8, 1e-4, 0.013 * M_PI / 180, 1.0, M_PI / 2, M_PI - 1e-3, M_PI - 1e-6, M_PI}) {
+    for (const Vec3& axis : axes) {
+      const double got = RotationAngle(AxisAngle(axis, angle));
+      EXPECT_LE(std::abs(got - angle), 1e-12 * angle)
+          << "angle " << angle << " about " << axis.transpose() << ": got " << got;
+    }
+  }
+  EXPECT_EQ(RotationAngle(Mat3::Identity()), 0.0);
+  // Exactly a half turn (R symmetric, its skew-symmetric part zero): atan2(0, -1) = pi.
+  EXPECT_EQ(RotationAngle(Eigen::Vector3d(1, -1, -1).asDiagonal()), M_PI);
+  EXPECT_EQ(RotationAngle(Eigen::Vector3d(-1, -1, 1).asDiagonal()), M_PI);
+  // The angle is that of the rotation either way round.
+  const Mat3 r = AxisAngle(Vec3(0.2, 0.3, -0.9), 0.7);
+  EXPECT_NEAR(RotationAngle(r.transpose()), 0.7, 1e-15);
+}
+
 }  // namespace
 }  // namespace mmvo
