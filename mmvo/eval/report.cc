@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "mmvo/eval/svg_plot.h"
+#include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/image.h"
@@ -99,10 +100,11 @@ std::string TopDown(const fs::path& dataset, const EstimateFolder& estimate, con
   plot.AddLine(x, y, "#000", false, "robot, ground truth");
   if (!estimate.cam0.empty() && !truth.empty()) {
     // Drawn as evaluated: origin-aligned to the first ground-truth pose.
-    const Pose3 align = truth.front().pose * estimate.cam0.front().pose.inverse();
+    const Pose3 world_from_estimate_world =
+        truth.front().pose * estimate.cam0.front().pose.inverse();
     x.clear(), y.clear();
     for (const auto& p : estimate.cam0) {
-      const Vec3 t = (align * p.pose).translation();
+      const Vec3 t = (world_from_estimate_world * p.pose).translation();
       x.push_back(t.x()), y.push_back(t.y());
     }
     plot.AddLine(x, y, "#000", true, "robot, estimate");
@@ -147,10 +149,10 @@ std::string ColourOf(const Evaluation& e, int label) {
   for (size_t k = 0; k < e.objects.size(); ++k) {
     if (e.objects[k].label == label) return kColours[1 + k % 7];
   }
-  const auto it = e.segmentation.instance_of_label.find(label);
-  return label == 0 || (it != e.segmentation.instance_of_label.end() && it->second == 0)
-             ? kColours[0]
-             : "#7f7f7f";
+  if (label == 0) return kColours[0];
+  if (!e.segmentation) return "#7f7f7f";
+  const auto it = e.segmentation->instance_of_label.find(label);
+  return it != e.segmentation->instance_of_label.end() && it->second == 0 ? kColours[0] : "#7f7f7f";
 }
 
 std::string LabelledImage(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
@@ -181,7 +183,9 @@ std::string Page(const Evaluation& e, const std::string& top, const std::string&
          (e.scenario.empty() ? e.dataset : e.scenario) + "</h1><p>dataset <code>" + e.dataset +
          "</code>, estimate <code>" + e.estimate + "</code></p><h2>Table I</h2><pre>" + e.Table() +
          "</pre><h2>Top-down view</h2>" + top + "<h2>Position error over time</h2>" + errors +
-         "<h2>Segmentation</h2>" + images + "</body></html>\n";
+         "<h2>Segmentation</h2>" +
+         (e.segmentation ? "" : "<p>not evaluated (" + e.segmentation_not_evaluated + ")</p>") +
+         images + "</body></html>\n";
 }
 
 }  // namespace
@@ -192,9 +196,7 @@ std::string ReportOptions::Check() const {
 
 void WriteReport(const Evaluation& e, const fs::path& dataset, const fs::path& estimate,
                  const fs::path& directory, const ReportOptions& options) {
-  if (const std::string error = options.Check(); !error.empty()) {
-    throw std::invalid_argument("report options: " + error);
-  }
+  CheckOptions(options, "report options");
   const EstimateFolder folder = ReadEstimateFolder(estimate);
   std::string images;
   for (int k = 0; k < options.image_count && e.frames > 0; ++k) {

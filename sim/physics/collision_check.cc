@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "mmvo/io/check_options.h"
 #include "sim/physics/physics_movers.h"
 #include "sim/scenario/scenario_yaml.h"
 
@@ -71,9 +72,10 @@ class Sweep {
   std::optional<Overlap> At(double t, const RobotMotion& robot,
                             const std::vector<const Motion*>& movers,
                             const CollisionCheckOptions& o) {
-    Pose3 base = robot.PoseAt(t);
-    base.translation().z() += robot_height_ / 2;  // the box stands on the floor
-    objects_[robot_]->setWorldTransform(ToBullet(base));
+    // The robot's box stands on the floor: its centre is half its height above the base.
+    Pose3 world_from_robot_box = robot.PoseAt(t);  // world_from_base
+    world_from_robot_box.translation().z() += robot_height_ / 2;
+    objects_[robot_]->setWorldTransform(ToBullet(world_from_robot_box));
     for (size_t k = 0; k < movers.size(); ++k) {
       objects_[movers_[k]]->setWorldTransform(ToBullet(movers[k]->PoseAt(t)));
     }
@@ -153,9 +155,7 @@ std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
                                    const RobotMotion& robot,
                                    const std::vector<const Motion*>& movers,
                                    const CollisionCheckOptions& o) {
-  if (const std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("collision check options: " + e);
-  }
+  mmvo::CheckOptions(o, "collision check options");
   if (movers.size() != scenario.movers.size()) {
     throw std::invalid_argument("FindOverlap: one motion per scenario mover expected");
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/io/check_options.h"
+
 namespace sim {
 namespace {
 
@@ -30,9 +32,10 @@ class Follow : public btMotionState {
   Follow(const Motion* motion, double lift_m, const double* time_s)
       : motion_(motion), lift_m_(lift_m), time_s_(time_s) {}
   void getWorldTransform(btTransform& transform) const override {
-    Pose3 pose = motion_->PoseAt(*time_s_);
-    pose.translation().z() += lift_m_;
-    transform = ToBullet(pose);
+    // world_from_body (base or object) lifted to the centre of the body's box.
+    Pose3 world_from_box = motion_->PoseAt(*time_s_);
+    world_from_box.translation().z() += lift_m_;
+    transform = ToBullet(world_from_box);
   }
   void setWorldTransform(const btTransform&) override {}
 
@@ -113,10 +116,10 @@ class PhysicsWorld {
         std::make_unique<btBoxShape>(btVector3(m.size.x() / 2, m.size.y() / 2, m.size.z() / 2));
     btVector3 inertia(0, 0, 0);
     b.shape->calculateLocalInertia(s.mass_kg, inertia);
-    const Pose3 start(
+    const Pose3 world_from_object_start(
         Eigen::Translation3d(s.centre.x(), s.centre.y(), m.size.z() / 2 + s.drop_height_m) *
         Eigen::AngleAxisd(s.start_yaw_rad, Vec3::UnitZ()));
-    b.state = std::make_unique<btDefaultMotionState>(ToBullet(start));
+    b.state = std::make_unique<btDefaultMotionState>(ToBullet(world_from_object_start));
     btRigidBody::btRigidBodyConstructionInfo info(s.mass_kg, b.state.get(), b.shape.get(), inertia);
     info.m_friction = s.friction;
     info.m_restitution = s.restitution;
@@ -179,9 +182,7 @@ Pose3 RecordedMotion::PoseAt(double t) const {
 std::vector<std::unique_ptr<Motion>> SimulatePhysicsMovers(
     const Scenario& scenario, const World& world, const RobotMotion& robot,
     const std::vector<const Motion*>& scripted, const PhysicsOptions& o) {
-  if (const std::string e = o.Check(); !e.empty()) {
-    throw std::invalid_argument("physics options: " + e);
-  }
+  mmvo::CheckOptions(o, "physics options");
   if (scripted.size() != scenario.movers.size()) {
     throw std::invalid_argument("SimulatePhysicsMovers: one slot per scenario mover expected");
   }
