@@ -152,10 +152,14 @@ TEST(Cli, TrafficWritesACollisionFreeScenarioThatSimulates) {
   }
 }
 
-// A short rendered dataset for the run tests (12 frames of the gate scenario).
+// A short rendered dataset for the run tests (12 frames of the gate scenario), written once
+// per test run by this build (a folder left by an older build may differ in format).
 fs::path ShortDataset() {
   const fs::path out = fs::temp_directory_path() / "mmvo_cli_run_dataset";
-  if (!fs::exists(out / "times.txt")) {
+  static bool written = false;
+  if (!written) {
+    written = true;
+    fs::remove_all(out);
     const Result r = RunMmvo("simulate tests/data/scenarios/gate_l_turn_static.yaml -o " +
                              out.string() + " --frames 12");
     EXPECT_EQ(r.status, 0) << r.output;

@@ -123,17 +123,16 @@ TEST(DatasetWriter, ObjectListSettingsAndMetadata) {
             "    end_s: 1\n"
             "    trajectory: objects/4.tum\n");
 
-  // orbslam2.yaml: every line but the principal point's.
+  // orbslam2.yaml, the principal point in OpenCV's convention (the continuous 336, 188 less
+  // half a pixel).
   std::istringstream settings(Slurp(root / "orbslam2.yaml"));
   std::vector<std::string> lines;
-  for (std::string line; std::getline(settings, line);) {
-    if (line.rfind("Camera.cx:", 0) != 0 && line.rfind("Camera.cy:", 0) != 0) {
-      lines.push_back(line);
-    }
-  }
+  for (std::string line; std::getline(settings, line);) lines.push_back(line);
   const std::vector<std::string> expected = {"%YAML:1.0",
                                              "Camera.fx: 350",
                                              "Camera.fy: 350",
+                                             "Camera.cx: 335.5",
+                                             "Camera.cy: 187.5",
                                              "Camera.k1: 0.0",
                                              "Camera.k2: 0.0",
                                              "Camera.p1: 0.0",
@@ -153,7 +152,7 @@ TEST(DatasetWriter, ObjectListSettingsAndMetadata) {
 
   const nlohmann::json meta = nlohmann::json::parse(Slurp(root / "meta.json"));
   EXPECT_EQ(meta["format"], "mmvo-dataset");
-  EXPECT_EQ(meta["format_version"], 1);
+  EXPECT_EQ(meta["format_version"], 2);
   EXPECT_EQ(meta["scenario"], "tiny");
   EXPECT_EQ(meta["seed"], 7);
   EXPECT_EQ(meta["frames"], 3);
