@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "mmvo/eval/hungarian.h"
+#include "mmvo/geometry/assignment.h"
 #include "mmvo/io/stopwatch.h"
 #include "mmvo/segmentation/synthetic_correspondences.h"
 

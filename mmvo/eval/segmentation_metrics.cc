@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mmvo/eval/hungarian.h"
+#include "mmvo/geometry/assignment.h"
 
 namespace mmvo {
 namespace {

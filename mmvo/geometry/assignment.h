@@ -1,6 +1,7 @@
 // Optimal assignment (Hungarian / Kuhn-Munkres, O(n^3)): rows to columns maximising the summed
-// score, for rectangular matrices. Used to match estimated motion labels to ground-truth movers
-// by their co-occurrence. Written here: none of the project's libraries exposes one.
+// score, for rectangular matrices. The judge matches estimated motion labels to ground-truth
+// movers by their co-occurrence with it; the label tracker matches new motion clusters to the
+// labels they continue. Written here: none of the project's libraries exposes one.
 #pragma once
 
 #include <vector>

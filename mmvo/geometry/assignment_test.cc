@@ -1,4 +1,4 @@
-#include "mmvo/eval/hungarian.h"
+#include "mmvo/geometry/assignment.h"
 
 #include <gtest/gtest.h>
 
