@@ -143,7 +143,8 @@ TEST(Evaluate, EstimateWithLabelsHasItsFigures) {
   EXPECT_EQ(e.objects[0].label, 3);
   EXPECT_EQ(e.objects[0].metrics.rmse_position_m, 0);
   EXPECT_NE(e.Table().find("  segmentation: 5.00 % misclassified of 200 features in 100 labelled "
-                           "frames, 0 ID switches, 0 false, 0 missed objects\n"),
+                           "frames (0.00 % of features without a label), 0 ID switches, 0 false, 0 "
+                           "missed objects\n"),
             std::string::npos)
       << e.Table();
   const nlohmann::json j = nlohmann::json::parse(e.Json());

@@ -117,10 +117,11 @@ std::string Evaluation::Table() const {
   if (!segmentation) return table + NotEvaluated(segmentation_not_evaluated);
   const SegmentationMetrics& s = *segmentation;
   std::snprintf(line, sizeof(line),
-                "  segmentation: %.2f %% misclassified of %d features in %d labelled frames, "
-                "%d ID switches, %d false, %d missed objects\n",
-                100 * s.misclassification, s.features, frames_with_labels, s.id_switches,
-                s.false_objects, s.missed_objects);
+                "  segmentation: %.2f %% misclassified of %d features in %d labelled frames "
+                "(%.2f %% of features without a label), %d ID switches, %d false, %d missed "
+                "objects\n",
+                100 * s.misclassification, s.features, frames_with_labels,
+                100 * s.UnlabelledShare(), s.id_switches, s.false_objects, s.missed_objects);
   return table + line;
 }
 
@@ -159,7 +160,7 @@ std::string Evaluation::Json() const {
   if (!segmentation) {
     // The same keys, null: no figure rather than a perfect one.
     for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
-                            "features", "frames_to_detect"}) {
+                            "features", "unlabelled_share", "frames_to_detect"}) {
       s[key] = nullptr;
     }
     s["not_evaluated"] = segmentation_not_evaluated;
@@ -170,6 +171,7 @@ std::string Evaluation::Json() const {
   s["false_objects"] = segmentation->false_objects;
   s["missed_objects"] = segmentation->missed_objects;
   s["features"] = segmentation->features;
+  s["unlabelled_share"] = segmentation->UnlabelledShare();
   nlohmann::json& detect = s["frames_to_detect"];
   detect = nlohmann::json::object();
   for (const auto& [id, frames_to] : segmentation->frames_to_detect) {

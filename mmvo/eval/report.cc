@@ -144,8 +144,10 @@ std::string ErrorPlot(const fs::path& dataset, const EstimateFolder& estimate,
 }
 
 // Colour of a label: green for the label matched to the static scene (or unmatched 0), the
-// colour of its mover in the plots for matched labels, grey for false objects.
+// colour of its mover in the plots for matched labels, grey for false objects, black for no
+// label.
 std::string ColourOf(const Evaluation& e, int label) {
+  if (label == LabelledFeature::kNoLabel) return "#000000";
   for (size_t k = 0; k < e.objects.size(); ++k) {
     if (e.objects[k].label == label) return kColours[1 + k % 7];
   }
@@ -171,7 +173,7 @@ std::string LabelledImage(const Evaluation& e, const fs::path& dataset, const fs
   }
   return svg + "</svg><figcaption>frame " + std::to_string(frame) +
          ": features coloured by label (green = static, as in the plots for objects, grey = "
-         "false objects)</figcaption></figure>";
+         "false objects, black = no label)</figcaption></figure>";
 }
 
 std::string Page(const Evaluation& e, const std::string& top, const std::string& errors,

@@ -66,6 +66,10 @@ LabelledFrame AttachInstances(int frame, const std::vector<LabelledFeature>& fea
       for (int dx = -1; dx <= 1; ++dx) boundary |= instance.at(x + dx, y + dy) != id;
     }
     if (boundary) continue;
+    if (f.label == LabelledFeature::kNoLabel) {
+      out.unlabelled.push_back(id);
+      continue;
+    }
     out.labels.push_back(f.label);
     out.instances.push_back(id);
   }
@@ -92,6 +96,10 @@ SegmentationMetrics EvaluateSegmentation(const std::vector<LabelledFrame>& frame
       misclassified += (it == match.end() || it->second != f.instances[k]) ? 1 : 0;
     }
     m.features += int(f.labels.size());
+    m.unlabelled += int(f.unlabelled.size());
+    for (int id : f.unlabelled) {
+      if (id != 0) movers_in_features.insert(id);  // unlabelled is not a way to miss no mover
+    }
     for (const auto& [label, id] : match) {
       if (id == 0 || label == 0) continue;
       const auto previous = last_label.find(id);

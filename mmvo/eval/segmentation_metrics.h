@@ -18,10 +18,14 @@ struct LabelledFrame {
   std::vector<int> labels;
   std::vector<int> instances;
   std::set<int> visible;
+  std::vector<int> unlabelled;  // instances under the features left without a label (-1)
 };
 
 // Looks up the instance under each feature; features outside the image or on an instance
-// boundary (a different id within one pixel) are left out: their truth is ambiguous.
+// boundary (a different id within one pixel) are left out: their truth is ambiguous. Features
+// labelled -1 (no label) are kept apart: a label that is not given is not matched to a mover
+// nor counted as a false object, their share is reported, and a mover whose features all lack
+// a label is missed.
 LabelledFrame AttachInstances(int frame, const std::vector<LabelledFeature>& features,
                               const Image16& instance);
 
@@ -38,7 +42,11 @@ struct SegmentationMetrics {
   // Per mover: frames from first visibility to the first frame a non-zero label is matched to
   // it (-1 = never detected).
   std::map<int, int> frames_to_detect;
-  int features = 0;  // features evaluated
+  int features = 0;    // features evaluated (with a label)
+  int unlabelled = 0;  // features left without a label (-1), off instance boundaries
+  double UnlabelledShare() const {
+    return features + unlabelled > 0 ? double(unlabelled) / (features + unlabelled) : 0;
+  }
 };
 
 SegmentationMetrics EvaluateSegmentation(const std::vector<LabelledFrame>& frames);

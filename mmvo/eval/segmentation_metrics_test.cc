@@ -82,5 +82,40 @@ TEST(Segmentation, BoundaryFeaturesAreLeftOut) {
   EXPECT_EQ(f.visible, (std::set<int>{4}));
 }
 
+// A feature labelled -1 carries no label: it is counted apart, never matched to a mover, never
+// a false object, and leaves the figures of the labelled features as they are.
+TEST(Segmentation, UnlabelledFeaturesAreCountedApart) {
+  Image16 instance(10, 10, 0);
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 6; x < 10; ++x) instance.at(x, y) = 4;
+  }
+  const LabelledFrame f = AttachInstances(
+      0, {{2.5, 5.5, 0}, {3.5, 5.5, -1}, {7.5, 5.5, 1}, {8.5, 2.5, -1}, {8.5, 7.5, -1}}, instance);
+  EXPECT_EQ(f.labels, (std::vector<int>{0, 1}));
+  EXPECT_EQ(f.unlabelled, (std::vector<int>{0, 4, 4}));
+  std::vector<LabelledFrame> frames = Frames(kRename);
+  for (LabelledFrame& frame : frames) {
+    // Mover 2's features lose their label in every frame: the mover is missed, and nothing of
+    // it is misclassified or false.
+    for (size_t k = 0; k < frame.labels.size(); ++k) {
+      if (frame.instances[k] == 2) frame.unlabelled.push_back(2);
+    }
+    std::vector<int> labels, instances;
+    for (size_t k = 0; k < frame.labels.size(); ++k) {
+      if (frame.instances[k] == 2) continue;
+      labels.push_back(frame.labels[k]);
+      instances.push_back(frame.instances[k]);
+    }
+    frame.labels = labels, frame.instances = instances;
+  }
+  const SegmentationMetrics m = EvaluateSegmentation(frames);
+  EXPECT_DOUBLE_EQ(m.misclassification, 0.0);
+  EXPECT_EQ(m.false_objects, 0);
+  EXPECT_EQ(m.missed_objects, 1) << "mover 2, whose features all lack a label";
+  EXPECT_EQ(m.features, 1700);
+  EXPECT_EQ(m.unlabelled, 300);
+  EXPECT_DOUBLE_EQ(m.UnlabelledShare(), 0.15);
+}
+
 }  // namespace
 }  // namespace mmvo

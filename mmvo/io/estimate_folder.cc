@@ -22,9 +22,11 @@ std::vector<LabelledFeature> ReadLabels(const fs::path& path) {
     std::istringstream fields(line);
     LabelledFeature f;
     std::string extra;
-    if (!(fields >> f.u >> f.v >> f.label) || (fields >> extra) || f.label < 0) {
+    if (!(fields >> f.u >> f.v >> f.label) || (fields >> extra) ||
+        f.label < LabelledFeature::kNoLabel) {
       throw InputError(path.string() + ":" + std::to_string(number) +
-                       ": expected 'u v label' with an integer label >= 0, got '" + line + "'");
+                       ": expected 'u v label' with an integer label >= -1 (-1 = no label), got '" +
+                       line + "'");
     }
     features.push_back(f);
   }

@@ -13,11 +13,12 @@ namespace mmvo {
 
 struct LabelledFeature {
   double u = 0, v = 0;  // pixel coordinates (pixel (i, j) covers [i, i+1) x [j, j+1))
-  int label = 0;        // 0 = static scene, k > 0 = motion k
+  int label = 0;        // 0 = static scene, k > 0 = motion k, kNoLabel = not labelled
+  static constexpr int kNoLabel = -1;
 };
 
 // Throws InputError naming the file and line for a line that is not `u v label` with an
-// integer label >= 0.
+// integer label >= -1.
 std::vector<LabelledFeature> ReadLabels(const std::filesystem::path& path);
 void WriteLabels(const std::filesystem::path& path, const std::vector<LabelledFeature>& features);
 

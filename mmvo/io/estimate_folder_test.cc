@@ -35,9 +35,13 @@ TEST(EstimateFolder, BadLabelLinesAndObjectNamesAreErrors) {
   fs::remove_all(root);
   fs::create_directories(root / "objects");
   std::ofstream(root / "labels.txt") << "# comment\n1 2 0\n1 2 -1\n";
+  const std::vector<LabelledFeature> read = ReadLabels(root / "labels.txt");
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[1].label, LabelledFeature::kNoLabel) << "-1: a feature without a label";
+  std::ofstream(root / "labels.txt") << "# comment\n1 2 0\n1 2 -2\n";
   try {
     ReadLabels(root / "labels.txt");
-    FAIL() << "no error for a negative label";
+    FAIL() << "no error for a label below -1";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("labels.txt:3"), std::string::npos) << e.what();
   }
