@@ -35,9 +35,14 @@ set_tests_properties(eval_report_chromium PROPERTIES LABELS report TIMEOUT 600)
 mmvo_test(stereo_on_rendered_test SOURCES stereo_on_rendered_test.cc DEPS mmvo_frontend sim_dataset)
 # Classic VO end to end (simulate, run, eval): gate = shortened static scenarios (default CI
 # run, about a minute), paper = the whole of sequences I and II (about 10 minutes).
+# The end-to-end helper of the pipeline gates.
+add_library(simulate_run_evaluate STATIC simulate_run_evaluate.cc)
+target_include_directories(simulate_run_evaluate PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simulate_run_evaluate PUBLIC mmvo_pipeline mmvo_eval sim_dataset
+  sim_scenario GTest::gtest)
 add_executable(classic_vo_test classic_vo_test.cc)
-target_link_libraries(classic_vo_test PRIVATE mmvo_pipeline mmvo_eval sim_dataset sim_scenario
-  GTest::gtest GTest::gtest_main)
+target_link_libraries(classic_vo_test PRIVATE simulate_run_evaluate GTest::gtest
+  GTest::gtest_main)
 target_compile_definitions(classic_vo_test PRIVATE MMVO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/classic_vo")
 add_test(NAME classic_vo_gate COMMAND classic_vo_test --gtest_filter=Gate.*
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -45,6 +50,16 @@ set_tests_properties(classic_vo_gate PROPERTIES LABELS gate TIMEOUT 1200)
 add_test(NAME classic_vo_paper COMMAND classic_vo_test --gtest_filter=Paper.*
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(classic_vo_paper PROPERTIES LABELS paper TIMEOUT 3600)
+# Multi-motion VO end to end (simulate, run in mode multi, eval): gate = a box crossing the view
+# and the start of sequence III (default CI run, about two minutes).
+add_executable(multi_motion_test multi_motion_test.cc)
+target_link_libraries(multi_motion_test PRIVATE simulate_run_evaluate GTest::gtest
+  GTest::gtest_main)
+target_compile_definitions(multi_motion_test PRIVATE
+  MMVO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/multi_motion")
+add_test(NAME multi_motion_gate COMMAND multi_motion_test --gtest_filter=Gate.*
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(multi_motion_gate PROPERTIES LABELS gate TIMEOUT 1200)
 # Motion segmentation accuracy on the benchmark's synthetic cases (issue 5's acceptance).
 mmvo_test(segmentation_gate_test SOURCES segmentation_gate_test.cc
   DEPS mmvo_bench sim_dataset sim_scenario LABELS gate TIMEOUT 900)

@@ -9,10 +9,9 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 
-#include "mmvo/eval/evaluate.h"
-#include "mmvo/pipeline/classic_run.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "tests/simulate_run_evaluate.h"
 
 namespace mmvo {
 namespace {
@@ -23,25 +22,10 @@ constexpr double kMaxRotationRmseDeg = 0.5;
 // is far away (measured: 0.04 % and 0.06 % on the gates, 0.10 % and 0.26 % on I and II).
 constexpr double kMaxDriftPercent = 0.5;
 
-struct Outcome {
-  Evaluation evaluation;
-  ClassicRunSummary run;
-};
+using Outcome = testing::EndToEnd;
 
 Outcome SimulateRunEvaluate(const std::string& scenario_file, int frames) {
-  const sim::Scenario scenario = sim::LoadScenario(scenario_file);
-  const std::filesystem::path root = std::filesystem::path(MMVO_TEST_OUTPUT) / scenario.name;
-  const std::filesystem::path dataset = root.string() + "_dataset";
-  const std::filesystem::path estimate = root.string() + "_estimate";
-  std::filesystem::create_directories(root.parent_path());
-  sim::SimulateOptions simulate;
-  simulate.max_frames = frames;
-  sim::Simulate(scenario, dataset, simulate);
-  Outcome outcome;
-  outcome.run = RunClassic(StereoSequence(dataset), estimate, RunOptions{}, {});
-  outcome.evaluation = Evaluate(dataset, estimate);
-  std::printf("%s", outcome.evaluation.Table().c_str());
-  return outcome;
+  return testing::SimulateRunEvaluate(scenario_file, frames, RunMode::kClassic, MMVO_TEST_OUTPUT);
 }
 
 void ExpectWithinBounds(const Outcome& o) {
@@ -51,13 +35,7 @@ void ExpectWithinBounds(const Outcome& o) {
   EXPECT_TRUE(o.run.losses.empty())
       << o.run.losses.size() << " tracking losses, the first at frame "
       << (o.run.losses.empty() ? -1 : o.run.losses[0].frame);
-  EXPECT_LE(robot.rmse_position_m, kMaxPositionRmseM)
-      << "robot position RMSE " << robot.rmse_position_m << " m exceeds the bound "
-      << kMaxPositionRmseM << " m by " << robot.rmse_position_m - kMaxPositionRmseM << " m";
-  EXPECT_LE(robot.rmse_rotation_deg, kMaxRotationRmseDeg)
-      << "robot rotation RMSE " << robot.rmse_rotation_deg << " deg exceeds the bound "
-      << kMaxRotationRmseDeg << " deg by " << robot.rmse_rotation_deg - kMaxRotationRmseDeg
-      << " deg";
+  testing::ExpectRobotWithin(robot, kMaxPositionRmseM, kMaxRotationRmseDeg);
   EXPECT_LE(robot.drift_percent, kMaxDriftPercent)
       << "robot drift " << robot.drift_percent << " % of the distance exceeds the bound "
       << kMaxDriftPercent << " % by " << robot.drift_percent - kMaxDriftPercent << " %";
@@ -86,7 +64,9 @@ TEST(Gate, SameTrajectoryWithOneOrTwoOpenCvThreads) {
   auto run = [&](int threads, const char* name) {
     const int before = cv::getNumThreads();
     cv::setNumThreads(threads);
-    RunClassic(sequence, root / name, RunOptions{}, {});
+    RunRequest classic;
+    classic.mode = RunMode::kClassic;
+    RunSequence(sequence, root / name, RunOptions{}, classic);
     cv::setNumThreads(before);
     std::ifstream in(root / name / "cam0.tum");
     return std::string((std::istreambuf_iterator<char>(in)), {});

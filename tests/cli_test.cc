@@ -225,10 +225,12 @@ TEST(Cli, RunPrintsItsConfigAndExplainsEveryFlag) {
     EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
   }
   const Result bench = RunMmvo("bench run --help");
-  for (const char* flag : {"--config", "--frames", "--json"}) {
+  for (const char* flag : {"--mode", "--config", "--frames", "--json"}) {
     EXPECT_NE(bench.output.find(flag), std::string::npos) << flag;
   }
-  EXPECT_EQ(RunMmvo("run --mode multi " + ShortDataset().string() + " -o /tmp/x").status, 2);
+  const Result bad_mode = RunMmvo("run --mode single " + ShortDataset().string() + " -o /tmp/x");
+  EXPECT_EQ(bad_mode.status, 2);
+  EXPECT_NE(bad_mode.output.find("multi"), std::string::npos) << bad_mode.output;
 }
 
 // Two black frames in the middle (a covered lens): the run reports the loss in run.json, keeps

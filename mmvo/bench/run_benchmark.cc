@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <opencv2/core.hpp>
 
-#include "mmvo/pipeline/classic_run.h"
+#include "mmvo/pipeline/sequence_run.h"
 
 namespace mmvo {
 
@@ -32,13 +32,14 @@ std::string RunBenchmark::Table() const {
   return text + line;
 }
 
-RunBenchmark BenchmarkClassicRun(const StereoSequence& sequence, const RunOptions& options,
-                                 int max_frames) {
+RunBenchmark BenchmarkRun(const StereoSequence& sequence, const RunOptions& options, RunMode mode,
+                          int max_frames) {
   cv::setNumThreads(1);  // one core: the real-time target
-  ClassicRunRequest request;
+  RunRequest request;
+  request.mode = mode;
   request.max_frames = max_frames;
   request.write = false;
-  const ClassicRunSummary summary = RunClassic(sequence, "", options, request);
+  const RunSummary summary = RunSequence(sequence, "", options, request);
   const double frames = std::max(1, summary.frames);
   RunBenchmark result;
   result.frames = summary.frames;

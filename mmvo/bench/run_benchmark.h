@@ -8,6 +8,7 @@
 #include <string>
 
 #include "mmvo/pipeline/run_options.h"
+#include "mmvo/pipeline/sequence_run.h"
 #include "mmvo/pipeline/stereo_sequence.h"
 
 namespace mmvo {
@@ -21,9 +22,9 @@ struct RunBenchmark {
   std::string Table() const;    // stage and ms/frame, then the frames/s line
 };
 
-// Runs the classic mode over the first `max_frames` frames (-1: all) without writing anything.
-// Sets OpenCV to one thread for the process: the figure is that of one core.
-RunBenchmark BenchmarkClassicRun(const StereoSequence& sequence, const RunOptions& options,
-                                 int max_frames);
+// Runs `mode` over the first `max_frames` frames (-1: all) without writing anything. Sets
+// OpenCV to one thread for the process: the figure is that of one core.
+RunBenchmark BenchmarkRun(const StereoSequence& sequence, const RunOptions& options, RunMode mode,
+                          int max_frames);
 
 }  // namespace mmvo

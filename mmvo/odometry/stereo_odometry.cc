@@ -174,7 +174,7 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     Restart(frame, Pose3::Identity(), usable, &result);
     return result;
   }
-  const Pose3 predicted_ref_from_cam = last_ref_from_cam_ * previous_cam_from_cam_;
+  const Pose3 predicted_ref_from_cam = PredictedRefFromCam();
   if (restarted_blind_) {
     // The last restart found too few points (a blank view): start again from this frame at
     // the predicted pose; the loss was already reported.

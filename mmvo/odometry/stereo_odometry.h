@@ -54,6 +54,9 @@ class StereoOdometry {
   // to the features of this rigid body. The first frame defines the reference frame.
   TrackResult Track(const StereoFrame& frame, const std::vector<uint8_t>* usable_feature = nullptr);
   const LocalMap& map() const { return map_; }
+  // The constant-velocity prediction of the next frame's ref_from_cam (the identity before the
+  // first frame).
+  Pose3 PredictedRefFromCam() const { return last_ref_from_cam_ * previous_cam_from_cam_; }
 
  private:
   struct Matches {

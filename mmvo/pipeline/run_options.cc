@@ -16,7 +16,7 @@
 namespace mmvo {
 namespace {
 
-using FieldRef = std::variant<int*, double*, uint32_t*>;
+using FieldRef = std::variant<int*, double*, uint32_t*, std::vector<double>*>;
 
 // The one list of configurable fields, by dotted YAML path: reading and printing both use it,
 // so the two can never disagree.
@@ -24,6 +24,7 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
   FeatureOptions& f = o.frontend.features;
   StereoMatchOptions& s = o.frontend.stereo;
   OdometryOptions& d = o.odometry;
+  LabelTrackerOptions& t = o.tracking;
   return {
       {"frontend.features.fast_threshold", &f.fast_threshold},
       {"frontend.features.min_fast_threshold", &f.min_fast_threshold},
@@ -63,6 +64,54 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"odometry.map.max_fixed_observations", &d.map.max_fixed_observations},
       {"odometry.keyframe_interval", &d.keyframe_interval},
       {"odometry.keyframe_min_matches", &d.keyframe_min_matches},
+      {"tracking.keyframe_interval", &t.keyframe_interval},
+      {"tracking.keyframe_min_matches", &t.keyframe_min_matches},
+      {"tracking.keyframe_min_interval", &t.keyframe_min_interval},
+      {"tracking.match.max_hamming", &t.match.max_hamming},
+      {"tracking.match.ratio", &t.match.ratio},
+      {"tracking.flow_px_per_frame", &t.flow_px_per_frame},
+      {"tracking.max_flow_px", &t.max_flow_px},
+      {"tracking.pixel_sigma", &t.pixel_sigma},
+      {"tracking.segmentation.hypotheses", &t.segmentation.hypotheses},
+      {"tracking.segmentation.max_rounds", &t.segmentation.max_rounds},
+      {"tracking.segmentation.seed", &t.segmentation.seed},
+      {"tracking.ego_ratio", &t.ego_ratio},
+      {"tracking.same_motion_chi2", &t.same_motion_chi2},
+      {"tracking.vote.weights", &t.vote.weights},
+      {"tracking.vote.min_coefficient", &t.vote.min_coefficient},
+      {"tracking.association.min_share", &t.association.min_share},
+      {"tracking.association.min_votes", &t.association.min_votes},
+      {"tracking.association.min_new_label_points", &t.association.min_new_label_points},
+      {"tracking.evidence.inlier_chi2", &t.evidence.inlier_chi2},
+      {"tracking.evidence.residual_cap_chi2", &t.evidence.residual_cap_chi2},
+      {"tracking.evidence.penalty_per_parameter", &t.evidence.penalty_per_parameter},
+      {"tracking.evidence.min_points", &t.evidence.min_points},
+      {"tracking.knn.k", &t.knn.k},
+      {"tracking.knn.max_distance_m", &t.knn.max_distance_m},
+      {"tracking.knn.max_distance_per_m", &t.knn.max_distance_per_m},
+      {"tracking.knn.image_radius_px", &t.knn.image_radius_px},
+      {"tracking.knn.image_min_votes", &t.knn.image_min_votes},
+      {"tracking.knn.min_agreement", &t.knn.min_agreement},
+      {"tracking.knn.min_votes", &t.knn.min_votes},
+      {"tracking.reid.recall_keyframes", &t.reid.recall_keyframes},
+      {"tracking.reid.max_hamming", &t.reid.max_hamming},
+      {"tracking.reid.ratio", &t.reid.ratio},
+      {"tracking.reid.min_matches", &t.reid.min_matches},
+      {"tracking.reid.min_share", &t.reid.min_share},
+      {"tracking.scan_baseline_frames", &t.scan_baseline_frames},
+      {"tracking.scan_min_frames", &t.scan_min_frames},
+      {"tracking.scan.neighbour_radius_m", &t.scan.neighbour_radius_m},
+      {"tracking.scan.neighbour_radius_per_m", &t.scan.neighbour_radius_per_m},
+      {"tracking.scan.min_neighbours", &t.scan.min_neighbours},
+      {"tracking.scan.shift_chi2", &t.scan.shift_chi2},
+      {"tracking.scan.inlier_chi2", &t.scan.inlier_chi2},
+      {"tracking.scan.residual_cap_chi2", &t.scan.residual_cap_chi2},
+      {"tracking.scan.min_points", &t.scan.min_points},
+      {"tracking.scan.max_extent_m", &t.scan.max_extent_m},
+      {"tracking.scan.penalty_per_parameter", &t.scan.penalty_per_parameter},
+      {"tracking.scan.min_gain_chi2", &t.scan.min_gain_chi2},
+      {"tracking.object_extent_m", &t.object_extent_m},
+      {"tracking.retire_after_keyframes", &t.retire_after_keyframes},
   };
 }
 
@@ -76,7 +125,8 @@ struct Leaf {
   YAML::Mark key_mark;
 };
 
-// Flattens a YAML map into dotted paths; anything but nested maps of scalars is an error.
+// Flattens a YAML map into dotted paths; anything but nested maps of scalars and lists of
+// scalars is an error.
 void Flatten(const std::filesystem::path& path, const YAML::Node& node, const std::string& prefix,
              std::map<std::string, Leaf>* leaves) {
   for (const auto& entry : node) {
@@ -86,11 +136,11 @@ void Flatten(const std::filesystem::path& path, const YAML::Node& node, const st
     const std::string key = prefix + entry.first.Scalar();
     if (entry.second.IsMap()) {
       Flatten(path, entry.second, key + ".", leaves);
-    } else if (entry.second.IsScalar()) {
+    } else if (entry.second.IsScalar() || entry.second.IsSequence()) {
       (*leaves)[key] = {entry.second, entry.first.Mark()};
     } else {
       throw InputError(Where(path, entry.second.Mark()) + ": key '" + key +
-                       "': expected a number or a map of options");
+                       "': expected a number, a list of numbers or a map of options");
     }
   }
 }
@@ -98,6 +148,23 @@ void Flatten(const std::filesystem::path& path, const YAML::Node& node, const st
 template <typename T>
 void Assign(const std::filesystem::path& path, const std::string& key, const YAML::Node& node,
             T* field) {
+  if constexpr (std::is_same_v<T, std::vector<double>>) {
+    if (!node.IsSequence()) {
+      throw InputError(Where(path, node.Mark()) + ": key '" + key +
+                       "': expected a list of numbers [a, b, ...]");
+    }
+    std::vector<double> values;
+    for (const YAML::Node& item : node) {
+      double value = 0;
+      Assign(path, key, item, &value);
+      values.push_back(value);
+    }
+    *field = std::move(values);
+    return;
+  } else if (node.IsSequence()) {
+    throw InputError(Where(path, node.Mark()) + ": key '" + key + "': expected " +
+                     (std::is_same_v<T, double> ? "a number" : "an integer") + ", got a list");
+  }
   try {
     if constexpr (std::is_same_v<T, uint32_t>) {
       const long long value = node.as<long long>();
@@ -115,6 +182,12 @@ void Assign(const std::filesystem::path& path, const std::string& key, const YAM
 
 // Nested maps of numbers, in the order of Fields(): the YAML twin of RunOptionsJson.
 void EmitJson(const nlohmann::ordered_json& json, YAML::Emitter* out) {
+  if (json.is_array()) {
+    *out << YAML::Flow << YAML::BeginSeq;
+    for (const auto& value : json) *out << value.get<double>();
+    *out << YAML::EndSeq;
+    return;
+  }
   if (!json.is_object()) {
     if (json.is_number_float()) {
       *out << json.get<double>();
@@ -136,6 +209,7 @@ void EmitJson(const nlohmann::ordered_json& json, YAML::Emitter* out) {
 std::string RunOptions::Check() const {
   if (std::string e = frontend.Check(); !e.empty()) return "frontend." + e;
   if (std::string e = odometry.Check(); !e.empty()) return "odometry." + e;
+  if (std::string e = tracking.Check(); !e.empty()) return "tracking." + e;
   return "";
 }
 
@@ -160,10 +234,16 @@ void LoadRunOptions(const std::filesystem::path& path, RunOptions* options) {
     std::visit([&](auto* target) { Assign(path, key, it->second.value, target); }, field);
   }
   for (const auto& [key, leaf] : leaves) {
-    if (!used.count(key)) {
-      throw InputError(Where(path, leaf.key_mark) + ": key '" + key +
-                       "': unknown option (mmvo run --print-config lists them all)");
+    if (used.count(key)) continue;
+    // A value where a group of options belongs (odometry.pnp: 3) is a wrong type, not a typo.
+    for (const auto& [known, field] : Fields(*options)) {
+      if (known.rfind(key + ".", 0) == 0) {
+        throw InputError(Where(path, leaf.value.Mark()) + ": key '" + key +
+                         "': expected a map of options (" + key + ".*)");
+      }
     }
+    throw InputError(Where(path, leaf.key_mark) + ": key '" + key +
+                     "': unknown option (mmvo run --print-config lists them all)");
   }
   if (std::string e = options->Check(); !e.empty()) {
     // Point at the line of the option the message names, when the file sets it.

@@ -10,13 +10,15 @@
 
 #include "mmvo/frontend/stereo_frame.h"
 #include "mmvo/odometry/stereo_odometry.h"
+#include "mmvo/tracking/label_tracker.h"
 
 namespace mmvo {
 
 struct RunOptions {
-  FrontendOptions frontend;   // corners, descriptors, stereo matching
-  OdometryOptions odometry;   // tracking, key frames, bundle adjustment
-  std::string Check() const;  // empty when valid
+  FrontendOptions frontend;      // corners, descriptors, stereo matching
+  OdometryOptions odometry;      // the robot's odometry: matching, key frames, bundle adjustment
+  LabelTrackerOptions tracking;  // motion labels (multi mode): key frames, segmentation, votes
+  std::string Check() const;     // empty when valid
 };
 
 // Reads `path` onto `options` (keys not given keep their value). Throws InputError

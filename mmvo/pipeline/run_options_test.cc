@@ -41,6 +41,15 @@ TEST(RunOptions, PrintedYamlLoadsBackToTheSameOptions) {
   EXPECT_EQ(RunOptionsJson(loaded)["odometry"]["map"]["max_depth_m"], 12.5);
 }
 
+TEST(RunOptions, ListsOfNumbersReadAndPrint) {
+  RunOptions options;
+  LoadRunOptions(WriteFile("mmvo_weights.yaml", "tracking:\n  vote:\n    weights: [1, 0.5]\n"),
+                 &options);
+  EXPECT_EQ(options.tracking.vote.weights, (std::vector<double>{1, 0.5}));
+  EXPECT_THAT(RunOptionsYaml(options), ::testing::HasSubstr("weights: [1, 0.5]"));
+  EXPECT_EQ(RunOptionsJson(options)["tracking"]["vote"]["weights"][1], 0.5);
+}
+
 TEST(RunOptions, PartialFileKeepsTheDefaults) {
   RunOptions options;
   LoadRunOptions(WriteFile("mmvo_partial.yaml", "odometry:\n  keyframe_interval: 3\n"), &options);
@@ -56,7 +65,21 @@ TEST(RunOptions, ErrorsNameFileLineAndKey) {
               ::testing::HasSubstr(":3:21: key 'frontend.features.fast_threshold': expected an "
                                    "integer, got 'high'"));
   EXPECT_THAT(LoadError("odometry:\n  pnp: [1, 2]\n"),
-              ::testing::HasSubstr(":2:8: key 'odometry.pnp': expected a number or a map"));
+              ::testing::HasSubstr(":2:8: key 'odometry.pnp': expected a map of options"));
+  EXPECT_THAT(LoadError("odometry:\n  pnp: 3\n"),
+              ::testing::HasSubstr(":2:8: key 'odometry.pnp': expected a map of options"));
+  EXPECT_THAT(LoadError("odometry:\n  min_inliers: [1]\n"),
+              ::testing::HasSubstr(":2:16: key 'odometry.min_inliers': expected an integer, got a "
+                                   "list"));
+  EXPECT_THAT(
+      LoadError("tracking:\n  vote:\n    weights: 1\n"),
+      ::testing::HasSubstr(":3:14: key 'tracking.vote.weights': expected a list of numbers"));
+  EXPECT_THAT(
+      LoadError("tracking:\n  vote:\n    weights: [1, x]\n"),
+      ::testing::HasSubstr(":3:18: key 'tracking.vote.weights': expected a number, got 'x'"));
+  EXPECT_THAT(LoadError("tracking:\n  vote:\n    weights: [0.5, 1]\n"),
+              ::testing::HasSubstr("key 'tracking.vote.weights': invalid options: tracking.vote: "
+                                   "weights must not grow with age"));
   EXPECT_THAT(LoadError("odometry:\n  keyframe_interval: 0\n"),
               ::testing::HasSubstr(":2:3: key 'odometry.keyframe_interval': invalid options: "
                                    "odometry.keyframe_interval must be >= 1"));

@@ -28,20 +28,6 @@ Vec3 UnitOr(const Vec3& v, const Vec3& fallback) {
   return n > 0 ? Vec3(v / n) : fallback;
 }
 
-// Information matrix (inverse covariance) of the difference under a motion's rotation, by the
-// Woodbury identity on the two rank-one terms.
-Eigen::Matrix3d Information(const Correspondence& c, const Eigen::Matrix3d& rotation) {
-  const double inverse_sigma2 = 1.0 / (c.sigma * c.sigma), q = AlongRayShare(c);
-  if (!(q > 0)) return inverse_sigma2 * Eigen::Matrix3d::Identity();
-  const Vec3 a = UnitOr(c.to, Vec3::UnitZ()), b = rotation * UnitOr(c.from, Vec3::UnitZ());
-  // inner = I / q + [a b]'[a b] = [[d, ab], [ab, d]], inverted in closed form.
-  const double d = 1 / q + 1, ab = a.dot(b), det = d * d - ab * ab;
-  const Eigen::Matrix3d removed =
-      (d * (a * a.transpose() + b * b.transpose()) - ab * (a * b.transpose() + b * a.transpose())) /
-      det;
-  return inverse_sigma2 * (Eigen::Matrix3d::Identity() - removed);
-}
-
 Eigen::Matrix3d Hat(const Vec3& v) {
   Eigen::Matrix3d m;
   m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -108,7 +94,7 @@ bool GaussNewtonStep(std::span<const Correspondence> correspondences, std::span<
   for (int i : indices) {
     const Correspondence& c = correspondences[i];
     const Vec3 moved = motion * c.from;
-    const Eigen::Matrix3d information = Information(c, motion.linear());
+    const Eigen::Matrix3d information = CorrespondenceInformation(c, motion.linear());
     const Eigen::Matrix3d hat = Hat(moved), hat_information = hat * information;
     const Vec3 weighted_error = information * (moved - c.to);
     turn_turn.noalias() -= hat_information * hat;
@@ -151,6 +137,20 @@ void RefineAnisotropic(std::span<const Correspondence> correspondences,
 }
 
 }  // namespace
+
+// By the Woodbury identity on the two rank-one terms.
+Eigen::Matrix3d CorrespondenceInformation(const Correspondence& c,
+                                          const Eigen::Matrix3d& rotation) {
+  const double inverse_sigma2 = 1.0 / (c.sigma * c.sigma), q = AlongRayShare(c);
+  if (!(q > 0)) return inverse_sigma2 * Eigen::Matrix3d::Identity();
+  const Vec3 a = UnitOr(c.to, Vec3::UnitZ()), b = rotation * UnitOr(c.from, Vec3::UnitZ());
+  // inner = I / q + [a b]'[a b] = [[d, ab], [ab, d]], inverted in closed form.
+  const double d = 1 / q + 1, ab = a.dot(b), det = d * d - ab * ab;
+  const Eigen::Matrix3d removed =
+      (d * (a * a.transpose() + b * b.transpose()) - ab * (a * b.transpose() + b * a.transpose())) /
+      det;
+  return inverse_sigma2 * (Eigen::Matrix3d::Identity() - removed);
+}
 
 void CheckCorrespondences(std::span<const Correspondence> correspondences) {
   for (size_t i = 0; i < correspondences.size(); ++i) {

@@ -77,6 +77,10 @@ double RefinementStepChi2(std::span<const Correspondence> correspondences,
 // first one's turned by the motion). Chi-square with 3 degrees of freedom for an inlier.
 double NormalisedResidual2(const Correspondence& c, const Pose3& to_from_from);
 
+// The information matrix (inverse covariance) of the difference to - motion * from under a
+// motion with this rotation; NormalisedResidual2 is the difference's squared norm under it.
+Eigen::Matrix3d CorrespondenceInformation(const Correspondence& c, const Eigen::Matrix3d& rotation);
+
 // `x y z x' y' z' [sigma [sigma_ray]]` per line, `#` comments and blank lines allowed. Throws
 // InputError naming the file and line for anything else (or for sigma <= 0).
 std::vector<Correspondence> ReadCorrespondences(const std::filesystem::path& path);

@@ -10,7 +10,7 @@ namespace mmvo_cli {
 struct RunFlags {
   std::string dataset;
   std::string output;
-  std::string mode = "classic";
+  std::string mode = "multi";
   std::string config;
   bool print_config = false;
   int frames = -1;
@@ -18,6 +18,7 @@ struct RunFlags {
 
 struct BenchRunFlags {
   std::string dataset;
+  std::string mode = "multi";
   std::string config;
   int frames = 300;
   std::string json;

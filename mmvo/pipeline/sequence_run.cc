@@ -1,8 +1,10 @@
-#include "mmvo/pipeline/classic_run.h"
+#include "mmvo/pipeline/sequence_run.h"
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "mmvo/io/atomic_dir.h"
@@ -10,6 +12,7 @@
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/stopwatch.h"
 #include "mmvo/io/text_file.h"
+#include "mmvo/tracking/label_tracker.h"
 
 namespace mmvo {
 namespace {
@@ -24,12 +27,63 @@ void AddTimes(const FrontendTimings& f, const OdometryTimings& o, StageTimes* ti
   times->total_ms["keyframe"] += o.keyframe_ms;
 }
 
-std::vector<LabelledFeature> StaticLabels(const StereoFrame& frame) {
-  std::vector<LabelledFeature> labels;
-  labels.reserve(frame.features.size());
-  for (const FrameFeature& f : frame.features) labels.push_back({f.pixel.x(), f.pixel.y(), 0});
-  return labels;
+void AddTimes(const TrackerTimings& t, StageTimes* times) {
+  times->total_ms["label_match"] += t.match_ms;
+  times->total_ms["segmentation"] += t.segmentation_ms;
+  times->total_ms["vote"] += t.vote_ms;
+  times->total_ms["association"] += t.association_ms;
 }
+
+std::vector<LabelledFeature> Labelled(const StereoFrame& frame, const std::vector<int>& labels) {
+  std::vector<LabelledFeature> out;
+  out.reserve(frame.features.size());
+  for (size_t f = 0; f < frame.features.size(); ++f) {
+    out.push_back({frame.features[f].pixel.x(), frame.features[f].pixel.y(), labels[f]});
+  }
+  return out;
+}
+
+// The labels of a frame and the features the robot's odometry may use: the tracker's in multi
+// mode, every feature static in classic mode.
+class Labeller {
+ public:
+  Labeller(const StereoRig& rig, const RunOptions& options, RunMode mode) {
+    if (mode == RunMode::kMulti) tracker_ = std::make_unique<LabelTracker>(rig, options.tracking);
+  }
+  // `ref_from_cam`: the robot's poses of the frames before this one.
+  FrameLabels Label(const StereoFrame& frame, const StereoOdometry& odometry,
+                    const std::vector<Pose3>& ref_from_cam, StageTimes* times, int* keyframes) {
+    if (!tracker_) {
+      FrameLabels all;
+      all.labels.assign(frame.features.size(), LabelRegistry::kStatic);
+      all.static_usable.assign(frame.features.size(), 1);
+      return all;
+    }
+    // How static points move from the last key frame into this frame, by the robot's own
+    // constant-velocity prediction.
+    std::optional<Pose3> static_motion;
+    const int last = tracker_->last_keyframe_frame();
+    if (last >= 0 && last < int(ref_from_cam.size())) {
+      static_motion = odometry.PredictedRefFromCam().inverse() * ref_from_cam[last];
+    }
+    FrameLabels labels = tracker_->Process(frame, static_motion);
+    AddTimes(labels.timings, times);
+    *keyframes += labels.keyframe;
+    return labels;
+  }
+  // The confirmed labels: the ones a frame showed.
+  std::map<int, LabelStats> Stats() const {
+    std::map<int, LabelStats> shown;
+    if (!tracker_) return shown;
+    for (const auto& [label, s] : tracker_->registry().stats()) {
+      if (s.confirmed) shown.emplace(label, s);
+    }
+    return shown;
+  }
+
+ private:
+  std::unique_ptr<LabelTracker> tracker_;
+};
 
 // The output replaces what is there on success, so it must not be the dataset (or hold it),
 // nor any folder that is not an earlier estimate.
@@ -60,10 +114,21 @@ double StageTimes::ProcessingMs() const {
   return sum;
 }
 
-nlohmann::json ClassicRunSummary::Json(const RunOptions& options,
-                                       const std::filesystem::path& dataset) const {
+const std::string& RunModeName(RunMode mode) {
+  static const std::string multi = "multi", classic = "classic";
+  return mode == RunMode::kMulti ? multi : classic;
+}
+
+RunMode ParseRunMode(const std::string& name) {
+  if (name == "multi") return RunMode::kMulti;
+  if (name == "classic") return RunMode::kClassic;
+  throw std::invalid_argument("unknown mode '" + name + "': expected multi or classic");
+}
+
+nlohmann::json RunSummary::Json(const RunOptions& options,
+                                const std::filesystem::path& dataset) const {
   nlohmann::json json;
-  json["mode"] = "classic";
+  json["mode"] = RunModeName(mode);
   json["dataset"] = dataset.string();
   json["frames"] = frames;
   json["keyframes"] = keyframes;
@@ -80,6 +145,18 @@ nlohmann::json ClassicRunSummary::Json(const RunOptions& options,
   json["counts"] = {{"mean_features", mean_features},
                     {"mean_stereo_matches", mean_stereo},
                     {"mean_pose_inliers", mean_inliers}};
+  if (mode == RunMode::kMulti) {
+    json["label_keyframes"] = label_keyframes;
+    json["counts"]["mean_unlabelled"] = mean_unlabelled;
+    json["labels"] = nlohmann::json::object();
+    for (const auto& [label, s] : labels) {
+      json["labels"][std::to_string(label)] = {{"first_frame", s.first_frame},
+                                               {"last_frame", s.last_frame},
+                                               {"keyframes", s.keyframes},
+                                               {"points", s.points},
+                                               {"retired", s.retired}};
+    }
+  }
   json["tracking_losses"] = nlohmann::json::array();
   for (const TrackingLoss& loss : losses) {
     json["tracking_losses"].push_back(
@@ -88,10 +165,10 @@ nlohmann::json ClassicRunSummary::Json(const RunOptions& options,
   return json;
 }
 
-ClassicRunSummary RunClassic(const StereoSequence& sequence, const std::filesystem::path& output,
-                             const RunOptions& options, const ClassicRunRequest& request) {
+RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::path& output,
+                       const RunOptions& options, const RunRequest& request) {
   CheckOptions(options, "run options");
-  if (request.max_frames == 0) throw std::invalid_argument("RunClassic: max_frames must not be 0");
+  if (request.max_frames == 0) throw std::invalid_argument("RunSequence: max_frames must not be 0");
   const int frames =
       request.max_frames < 0 ? sequence.size() : std::min(request.max_frames, sequence.size());
   std::optional<AtomicDirectory> folder;
@@ -103,9 +180,12 @@ ClassicRunSummary RunClassic(const StereoSequence& sequence, const std::filesyst
   }
   const StereoFrontend frontend(sequence.rig(), options.frontend);
   StereoOdometry odometry(sequence.rig(), options.odometry);
+  Labeller labeller(sequence.rig(), options, request.mode);
   const Pose3 world_from_ref = sequence.start_pose().value_or(Pose3::Identity());
-  ClassicRunSummary summary;
+  RunSummary summary;
+  summary.mode = request.mode;
   Trajectory cam0;
+  std::vector<Pose3> ref_from_cam;
   Image8 left, right;
   for (int i = 0; i < frames; ++i) {
     auto start = std::chrono::steady_clock::now();
@@ -113,19 +193,30 @@ ClassicRunSummary RunClassic(const StereoSequence& sequence, const std::filesyst
     summary.times.total_ms["read"] += MsSince(start);
     FrontendTimings frontend_times;
     const StereoFrame frame = frontend.Process(left, right, i, sequence.time_s(i), &frontend_times);
-    const TrackResult track = odometry.Track(frame);
+    const FrameLabels labels =
+        labeller.Label(frame, odometry, ref_from_cam, &summary.times, &summary.label_keyframes);
+    // The robot's odometry sees the static world only (classic mode: every feature).
+    const TrackResult track =
+        odometry.Track(frame, request.mode == RunMode::kMulti ? &labels.static_usable : nullptr);
     AddTimes(frontend_times, track.timings, &summary.times);
     if (track.lost) summary.losses.push_back({i, frame.time_s, track.loss_reason});
     summary.keyframes += track.keyframe;
     summary.mean_features += double(frame.features.size()) / frames;
     summary.mean_stereo += double(frame.StereoCount()) / frames;
     summary.mean_inliers += double(track.inliers) / frames;
+    summary.mean_unlabelled +=
+        double(std::count(labels.labels.begin(), labels.labels.end(), LabelRegistry::kNoLabel)) /
+        frames;
+    ref_from_cam.push_back(track.ref_from_cam);
     cam0.push_back({frame.time_s, world_from_ref * track.ref_from_cam});
-    if (request.write) WriteLabels(LabelPath(folder->staging(), i), StaticLabels(frame));
+    if (request.write) {
+      WriteLabels(LabelPath(folder->staging(), i), Labelled(frame, labels.labels));
+    }
     if (request.progress) request.progress(i + 1, frames);
   }
   summary.frames = frames;
   summary.times.frames = frames;
+  summary.labels = labeller.Stats();
   if (request.write) {
     WriteTum(folder->staging() / "cam0.tum", cam0);
     WriteTextFile(folder->staging() / "run.json",

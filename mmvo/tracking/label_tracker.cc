@@ -1,0 +1,559 @@
+#include "mmvo/tracking/label_tracker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <stdexcept>
+
+#include "mmvo/io/check_options.h"
+#include "mmvo/io/stopwatch.h"
+
+namespace mmvo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The size of a set of points: the diagonal of the box from the 10th to the 90th percentile of
+// each coordinate (a few wrong points do not inflate it) [m].
+double Extent(const std::vector<Vec3>& points) {
+  if (points.empty()) return 0;
+  Vec3 span;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> v;
+    for (const Vec3& p : points) v.push_back(p[axis]);
+    std::sort(v.begin(), v.end());
+    span[axis] = v[v.size() * 9 / 10] - v[v.size() / 10];
+  }
+  return span.norm();
+}
+
+// The labels the matched features of `to` take from `from`; -1 where unmatched.
+std::vector<int> PassLabels(const std::vector<FeatureMatch>& matches,
+                            const std::vector<int>& from_labels, size_t to_features) {
+  std::vector<int> labels(to_features, LabelRegistry::kNoLabel);
+  for (const FeatureMatch& m : matches) labels[m.to] = from_labels[m.from];
+  return labels;
+}
+
+// Median normalised residual^2 of the correspondences under a motion.
+double MedianResidual2(const std::vector<Correspondence>& c, const std::vector<int>& members,
+                       const Pose3& motion) {
+  std::vector<double> r;
+  r.reserve(members.size());
+  for (int i : members) r.push_back(NormalisedResidual2(c[i], motion));
+  if (r.empty()) return 0;
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r[r.size() / 2];
+}
+
+}  // namespace
+
+std::string LabelTrackerOptions::Check() const {
+  if (keyframe_interval < 1) return "keyframe_interval must be >= 1";
+  if (keyframe_min_matches < 0) return "keyframe_min_matches must be >= 0";
+  if (keyframe_min_interval < 1 || keyframe_min_interval > keyframe_interval) {
+    return "keyframe_min_interval must be in [1, keyframe_interval]";
+  }
+  if (std::string e = match.Check(); !e.empty()) return "match: " + e;
+  if (!(flow_px_per_frame > 0 && max_flow_px >= flow_px_per_frame)) {
+    return "flow_px_per_frame must be > 0 and max_flow_px >= flow_px_per_frame";
+  }
+  if (!(pixel_sigma > 0)) return "pixel_sigma must be > 0";
+  if (std::string e = segmentation.Check(); !e.empty()) return "segmentation: " + e;
+  if (!(same_motion_chi2 > 0)) return "same_motion_chi2 must be > 0";
+  if (!(ego_ratio >= 1)) return "ego_ratio must be >= 1";
+  if (std::string e = vote.Check(); !e.empty()) return "vote: " + e;
+  if (std::string e = association.Check(); !e.empty()) return "association: " + e;
+  if (std::string e = evidence.Check(); !e.empty()) return "evidence: " + e;
+  if (std::string e = knn.Check(); !e.empty()) return "knn: " + e;
+  if (std::string e = reid.Check(); !e.empty()) return "reid: " + e;
+  if (scan_baseline_frames < 0 || scan_min_frames < 1) {
+    return "scan_baseline_frames must be >= 0 and scan_min_frames >= 1";
+  }
+  if (std::string e = scan.Check(); !e.empty()) return "scan: " + e;
+  if (!(object_extent_m > 0)) return "object_extent_m must be > 0";
+  if (retire_after_keyframes < 1) return "retire_after_keyframes must be >= 1";
+  return "";
+}
+
+LabelTracker::LabelTracker(const StereoRig& rig, const LabelTrackerOptions& options)
+    : rig_(rig),
+      options_((CheckOptions(options, "label tracker options"), options)),
+      segmenter_(options.segmentation),
+      registry_(options.retire_after_keyframes) {}
+
+FrameLabels LabelTracker::Process(const StereoFrame& frame,
+                                  const std::optional<Pose3>& static_motion) {
+  FrameLabels out;
+  if (window_.empty()) {
+    // The first frame is a key frame; until a segmentation says otherwise, its stereo points
+    // are the static world.
+    out.keyframe = true;
+    std::vector<int> labels(frame.features.size(), LabelRegistry::kNoLabel);
+    for (size_t f = 0; f < frame.features.size(); ++f) {
+      if (frame.features[f].HasStereo()) labels[f] = LabelRegistry::kStatic;
+    }
+    registry_.ObserveFrame(frame.index, labels, keyframes_);
+    Publish(labels, &out);
+    Remember(frame, labels);
+    return out;
+  }
+  auto start = Clock::now();
+  const std::vector<FeatureMatch> matches =
+      MatchFeatures(window_.front().frame, frame, MatchOptions(window_.front().frame, frame));
+  out.timings.match_ms = MsSince(start);
+  out.matched_last_keyframe = int(matches.size());
+  ++frames_since_keyframe_;
+  out.keyframe = frames_since_keyframe_ >= options_.keyframe_interval ||
+                 (int(matches.size()) < options_.keyframe_min_matches &&
+                  frames_since_keyframe_ >= options_.keyframe_min_interval);
+  if (out.keyframe) {
+    LabelKeyframe(frame, matches, static_motion, &out);
+    return out;
+  }
+  start = Clock::now();
+  std::vector<int> labels = PassLabels(matches, window_.front().labels, frame.features.size());
+  LabelNewPoints(frame, &labels);
+  out.timings.vote_ms = MsSince(start);
+  registry_.ObserveFrame(frame.index, labels, -1);
+  Publish(labels, &out);
+  return out;
+}
+
+void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
+                                 const std::optional<Pose3>& static_motion, FrameLabels* out) {
+  std::vector<Correspondence> correspondences;
+  correspondences.reserve(matches.size());
+  for (const FeatureMatch& m : matches) {
+    const FrameFeature &p = window_.front().frame.features[m.from], &q = frame.features[m.to];
+    correspondences.push_back(StereoCorrespondence(
+        p.point_cam, p.sigma_z_m, q.point_cam, q.sigma_z_m, rig_.left.fx, options_.pixel_sigma));
+  }
+  auto start = Clock::now();
+  const Segmentation segmentation = segmenter_.Segment(correspondences);
+  out->timings.segmentation_ms = MsSince(start);
+  out->motions = int(segmentation.motions.size());
+
+  std::vector<std::vector<FeatureMatch>> window_matches;
+  const std::vector<PassedLabels> passed =
+      PassedByWindow(frame, matches, &out->timings.match_ms, &window_matches);
+  start = Clock::now();
+  const std::vector<LabelVote> votes =
+      VoteLabels(int(frame.features.size()), passed, options_.vote);
+  out->timings.vote_ms = MsSince(start);
+
+  start = Clock::now();
+  const std::vector<int> cluster_label =
+      ClusterLabels(frame, matches, correspondences, segmentation, votes, static_motion);
+  out->timings.association_ms = MsSince(start);
+
+  start = Clock::now();
+  // Every feature starts with the label its window vote continues; the matched ones then weigh
+  // that history against the motion this key-frame pair shows (label_evidence.h).
+  std::vector<int> labels(frame.features.size(), LabelRegistry::kNoLabel);
+  for (size_t f = 0; f < votes.size(); ++f) {
+    if (votes[f].Continues(options_.vote) && registry_.IsLive(votes[f].best)) {
+      labels[f] = votes[f].best;
+    }
+  }
+  KeyframePoints points{
+      correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}};
+  points.voted.reserve(matches.size());
+  for (const FeatureMatch& m : matches) points.voted.push_back(labels[m.to]);
+  LongBaseline baseline = MakeLongBaseline(frame, window_matches, labels, &out->timings.match_ms);
+  points.distinct_elsewhere = MoversApart(&baseline, labels);
+  const ResolvedLabels resolved = ResolveLabels(points, options_.evidence);
+  for (size_t i = 0; i < matches.size(); ++i) labels[matches[i].to] = resolved.labels[i];
+  ConfirmOrReject(matches, points, resolved, &labels);
+  ScanStatic(frame, baseline, window_matches, &labels);
+  LabelNewPoints(frame, &labels);
+  out->timings.vote_ms += MsSince(start);
+
+  ++keyframes_;
+  frames_since_keyframe_ = 0;
+  registry_.ObserveFrame(frame.index, labels, keyframes_);
+  registry_.RetireUnseen(keyframes_);
+  RememberAppearance(frame, labels);
+  Publish(labels, out);
+  Remember(frame, labels);
+}
+
+void LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& matches,
+                                   const KeyframePoints& points, const ResolvedLabels& resolved,
+                                   std::vector<int>* labels) {
+  // Candidates of earlier key frames: confirmed when they hold a cluster of their own again or
+  // their points still move apart from their clusters; else they were no motion.
+  const std::vector<int>& held = points.cluster_label;
+  for (int label : registry_.CandidatesBefore(keyframes_ + 1)) {
+    const bool holds_cluster = std::find(held.begin(), held.end(), label) != held.end();
+    const auto distinct = resolved.distinct.find(label);
+    if (holds_cluster || (distinct != resolved.distinct.end() && distinct->second)) {
+      registry_.Confirm(label);
+      continue;
+    }
+    registry_.Reject(label);
+    std::vector<int> cluster_of_feature(labels->size(), -1);
+    for (size_t i = 0; i < matches.size(); ++i)
+      cluster_of_feature[matches[i].to] = points.cluster[i];
+    for (size_t f = 0; f < labels->size(); ++f) {
+      if ((*labels)[f] != label) continue;
+      const int cluster = cluster_of_feature[f];
+      const int back = cluster >= 0 ? held[cluster] : LabelRegistry::kNoLabel;
+      (*labels)[f] = back == label ? LabelRegistry::kNoLabel : back;
+    }
+  }
+}
+
+void LabelTracker::Publish(const std::vector<int>& labels, FrameLabels* out) const {
+  // A candidate is not shown until it is confirmed: its points have no label meanwhile.
+  out->labels = labels;
+  out->static_usable.assign(labels.size(), 0);
+  for (size_t f = 0; f < labels.size(); ++f) {
+    int& label = out->labels[f];
+    if (label > LabelRegistry::kStatic && registry_.IsCandidate(label)) {
+      label = LabelRegistry::kNoLabel;
+      continue;
+    }
+    out->static_usable[f] = label == LabelRegistry::kStatic || label == LabelRegistry::kNoLabel;
+  }
+}
+
+DescriptorMatchOptions LabelTracker::MatchOptions(const StereoFrame& from,
+                                                  const StereoFrame& to) const {
+  DescriptorMatchOptions o = options_.match;
+  const int gap = std::max(1, to.index - from.index);
+  o.max_flow_px = std::min(options_.max_flow_px, options_.flow_px_per_frame * gap);
+  return o;
+}
+
+const LabelTracker::Keyframe* LabelTracker::ScanKeyframe(const StereoFrame& frame) const {
+  if (options_.scan_baseline_frames == 0 || history_.empty()) return nullptr;
+  for (const Keyframe& k : history_) {
+    if (frame.index - k.frame.index >= options_.scan_baseline_frames) return &k;
+  }
+  const Keyframe& oldest = history_.back();
+  return frame.index - oldest.frame.index >= options_.scan_min_frames ? &oldest : nullptr;
+}
+
+std::vector<PassedLabels> LabelTracker::PassedByWindow(
+    const StereoFrame& frame, const std::vector<FeatureMatch>& to_newest, double* match_ms,
+    std::vector<std::vector<FeatureMatch>>* window_matches) const {
+  window_matches->clear();
+  std::vector<PassedLabels> passed;
+  for (size_t j = 0; j < window_.size(); ++j) {
+    const Keyframe& keyframe = window_[j];
+    if (j == 0) {
+      passed.push_back(PassLabels(to_newest, keyframe.labels, frame.features.size()));
+      window_matches->push_back(to_newest);
+      continue;
+    }
+    // Older key frames are farther in time: the features may have moved farther.
+    const auto start = Clock::now();
+    const std::vector<FeatureMatch> matches =
+        MatchFeatures(keyframe.frame, frame, MatchOptions(keyframe.frame, frame));
+    *match_ms += MsSince(start);
+    passed.push_back(PassLabels(matches, keyframe.labels, frame.features.size()));
+    window_matches->push_back(std::move(matches));
+  }
+  return passed;
+}
+
+LabelTracker::LongBaseline LabelTracker::MakeLongBaseline(
+    const StereoFrame& frame, const std::vector<std::vector<FeatureMatch>>& window_matches,
+    const std::vector<int>& labels, double* match_ms) const {
+  LongBaseline b;
+  const Keyframe* scan_keyframe = ScanKeyframe(frame);
+  if (!scan_keyframe) return b;
+  const StereoFrame& old = scan_keyframe->frame;
+  std::vector<FeatureMatch> matches;
+  for (size_t j = 0; j < window_.size() && j < window_matches.size(); ++j) {
+    if (window_[j].frame.index == old.index) matches = window_matches[j];
+  }
+  if (matches.empty()) {
+    const auto start = Clock::now();
+    matches = MatchFeatures(old, frame, MatchOptions(old, frame));
+    *match_ms += MsSince(start);
+  }
+  std::vector<int> static_points;
+  for (const FeatureMatch& m : matches) {
+    const FrameFeature &p = old.features[m.from], &q = frame.features[m.to];
+    if (!p.HasStereo() || !q.HasStereo()) continue;
+    if (labels[m.to] == LabelRegistry::kStatic) static_points.push_back(int(b.matches.size()));
+    b.matches.push_back(m);
+    b.correspondences.push_back(StereoCorrespondence(
+        p.point_cam, p.sigma_z_m, q.point_cam, q.sigma_z_m, rig_.left.fx, options_.pixel_sigma));
+  }
+  b.valid = FitStaticMotion(b.correspondences, static_points, options_.evidence.inlier_chi2,
+                            &b.static_motion);
+  return b;
+}
+
+std::map<int, bool> LabelTracker::MoversApart(LongBaseline* baseline,
+                                              const std::vector<int>& labels) const {
+  std::map<int, bool> apart;
+  const LongBaseline& b = *baseline;
+  if (!b.valid) return apart;
+  std::map<int, std::vector<int>> members;
+  for (size_t i = 0; i < b.matches.size(); ++i) {
+    const int label = labels[b.matches[i].to];
+    if (label > LabelRegistry::kStatic) members[label].push_back(int(i));
+  }
+  for (const auto& [label, points] : members) {
+    Pose3 own;
+    apart[label] = MovesApart(b.correspondences, points, b.static_motion, options_.scan, &own);
+    if (apart[label]) baseline->mover_motions[label] = own;
+  }
+  return apart;
+}
+
+void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
+                              const std::vector<std::vector<FeatureMatch>>& window_matches,
+                              std::vector<int>* labels) {
+  if (!b.valid) return;
+  std::vector<int> candidates;
+  for (size_t i = 0; i < b.matches.size(); ++i) {
+    if ((*labels)[b.matches[i].to] == LabelRegistry::kStatic) candidates.push_back(int(i));
+  }
+  std::vector<int> taken(labels->begin(), labels->end());
+  std::sort(taken.begin(), taken.end());
+  taken.erase(std::unique(taken.begin(), taken.end()), taken.end());
+  for (const ScannedMover& mover :
+       ScanForMovers(b.correspondences, candidates, b.static_motion, options_.scan)) {
+    std::vector<int> features;
+    for (int i : mover.members) features.push_back(b.matches[i].to);
+    int label = -1;
+    for (const auto& [known, motion] : b.mover_motions) {
+      if (registry_.IsLive(known) &&
+          MedianResidual2(b.correspondences, mover.members, motion) <= options_.same_motion_chi2) {
+        label = known;  // more points of a mover already known
+        break;
+      }
+    }
+    if (label < 0) label = NewOrRecognised(frame, features, taken), taken.push_back(label);
+    std::vector<int> in_frame(labels->size(), 0);
+    for (int f : features) (*labels)[f] = label, in_frame[f] = 1;
+    for (size_t j = 0; j < window_matches.size() && j < window_.size(); ++j) {
+      for (const FeatureMatch& m : window_matches[j]) {
+        int& old = window_[j].labels[m.from];
+        if (in_frame[m.to] && old == LabelRegistry::kStatic) old = label;
+      }
+    }
+  }
+}
+
+std::vector<int> LabelTracker::ClusterLabels(const StereoFrame& frame,
+                                             const std::vector<FeatureMatch>& matches,
+                                             const std::vector<Correspondence>& correspondences,
+                                             const Segmentation& segmentation,
+                                             const std::vector<LabelVote>& votes,
+                                             const std::optional<Pose3>& static_motion) {
+  const int motions = int(segmentation.motions.size());
+  std::vector<std::vector<int>> members(motions);  // correspondence indices per cluster
+  for (size_t i = 0; i < segmentation.labels.size(); ++i) {
+    if (segmentation.labels[i] >= 0) members[segmentation.labels[i]].push_back(int(i));
+  }
+  std::vector<ClusterEvidence> clusters(motions);
+  std::vector<double> extents(motions);
+  for (int c = 0; c < motions; ++c) {
+    clusters[c].points = int(members[c].size());
+    std::vector<Vec3> points;
+    for (int i : members[c]) {
+      const int f = matches[i].to;
+      for (const auto& [label, coefficient] : votes[f].coefficients) {
+        if (registry_.IsLive(label)) clusters[c].votes[label] += coefficient;
+      }
+      points.push_back(correspondences[i].to);
+    }
+    extents[c] = Extent(points);
+  }
+  std::vector<ClusterLabel> association(motions);
+  if (!static_chosen_ && motions > 0) {
+    // No label has a history yet: the static world is the widest cluster, the others are new.
+    const int static_cluster = StaticCluster(extents, clusters);
+    for (int c = 0; c < motions; ++c) {
+      association[c].label = c == static_cluster ? LabelRegistry::kStatic
+                             : clusters[c].points >= options_.association.min_new_label_points
+                                 ? ClusterLabel::kNew
+                                 : ClusterLabel::kNone;
+    }
+    static_chosen_ = true;
+  } else {
+    const auto same_motion = [&](int a, int b) {
+      return MedianResidual2(correspondences, members[a], segmentation.motions[b]) <=
+             options_.same_motion_chi2;
+    };
+    association = AssociateClusters(clusters, registry_.Live(), same_motion, options_.association);
+    const int widest = StaticCluster(extents, clusters);
+    int holder = -1;
+    for (int c = 0; c < motions; ++c) {
+      if (association[c].label == LabelRegistry::kStatic && !association[c].merged) holder = c;
+    }
+    if (StaticIsAnObject(extents, clusters, holder, widest)) {
+      // The static label went to a body the size of an object while a much wider cluster moves
+      // otherwise: the static world is the wide one (a near box can outnumber the background's
+      // points, never its extent).
+      association[widest] = {LabelRegistry::kStatic, false};
+      for (int c = 0; c < motions; ++c) {
+        ClusterLabel& a = association[c];
+        if (c == widest || a.label != LabelRegistry::kStatic) continue;
+        a = same_motion(c, widest) ? ClusterLabel{LabelRegistry::kStatic, true}
+            : clusters[c].points >= options_.association.min_new_label_points
+                ? ClusterLabel{ClusterLabel::kNew, false}
+                : ClusterLabel{ClusterLabel::kNone, false};
+      }
+    }
+    if (static_motion) {
+      std::vector<double> ego(motions);
+      for (int c = 0; c < motions; ++c) {
+        ego[c] = MedianResidual2(correspondences, members[c], *static_motion);
+      }
+      FollowEgoMotion(ego, extents, clusters, &association);
+    }
+  }
+  std::vector<int> labels(motions, LabelRegistry::kNoLabel);
+  for (int c = 0; c < motions; ++c) {
+    if (association[c].label >= 0) labels[c] = association[c].label;
+  }
+  for (int c = 0; c < motions; ++c) {
+    if (association[c].label == ClusterLabel::kNew) {
+      std::vector<int> features;
+      for (int i : members[c]) features.push_back(matches[i].to);
+      labels[c] = NewOrRecognised(frame, features, labels);
+    }
+  }
+  return labels;
+}
+
+bool LabelTracker::StaticIsAnObject(const std::vector<double>& extents,
+                                    const std::vector<ClusterEvidence>& clusters, int holder,
+                                    int widest) const {
+  if (holder < 0 || widest < 0 || widest == holder) return false;
+  return extents[holder] < options_.object_extent_m &&
+         extents[widest] >= std::max(options_.object_extent_m, 2 * extents[holder]) &&
+         clusters[widest].points >= options_.association.min_new_label_points;
+}
+
+void LabelTracker::FollowEgoMotion(const std::vector<double>& ego,
+                                   const std::vector<double>& extents,
+                                   const std::vector<ClusterEvidence>& clusters,
+                                   std::vector<ClusterLabel>* association) const {
+  const int n = int(ego.size());
+  int holder = -1, best = -1;
+  for (int c = 0; c < n; ++c) {
+    const ClusterLabel& a = (*association)[c];
+    if (a.label == LabelRegistry::kStatic && !a.merged) holder = c;
+    if (clusters[c].points >= options_.association.min_new_label_points &&
+        (best < 0 || ego[c] < ego[best])) {
+      best = c;
+    }
+  }
+  if (best < 0 || ego[best] > options_.same_motion_chi2) return;
+  // The robot's prediction follows whatever its map holds: it may move the static label only to
+  // a cluster at least as wide as the holder, never onto an object-sized one.
+  if (holder >= 0 && extents[best] < std::min(extents[holder], options_.object_extent_m)) return;
+  if (holder >= 0 && ego[holder] <= options_.ego_ratio * ego[best]) {
+    // The holder follows the robot. A would-be new motion that does too is the static world
+    // split by the segmentation.
+    for (int c = 0; c < n; ++c) {
+      ClusterLabel& a = (*association)[c];
+      if (a.label == ClusterLabel::kNew && ego[c] <= options_.same_motion_chi2) {
+        a = {LabelRegistry::kStatic, true};
+      }
+    }
+    return;
+  }
+  // The static world moves as the robot does: the cluster that follows the robot's own motion
+  // takes the static label; the others keep it only while they move the same way.
+  (*association)[best] = {LabelRegistry::kStatic, false};
+  for (int c = 0; c < n; ++c) {
+    ClusterLabel& a = (*association)[c];
+    if (c == best || a.label != LabelRegistry::kStatic) continue;
+    if (ego[c] <= options_.same_motion_chi2) {
+      a.merged = true;
+    } else {
+      a.label = clusters[c].points >= options_.association.min_new_label_points
+                    ? ClusterLabel::kNew
+                    : ClusterLabel::kNone;
+      a.merged = false;
+    }
+  }
+}
+
+int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
+                                  const std::vector<int>& taken) {
+  std::map<int, Appearance> lost;
+  for (const auto& [label, look] : appearance_) {
+    const bool held = std::find(taken.begin(), taken.end(), label) != taken.end();
+    const LabelStats& s = registry_.stats().at(label);
+    if (!held && s.confirmed && !s.rejected &&
+        keyframes_ + 1 - look.keyframe <= options_.reid.recall_keyframes) {
+      lost.emplace(label, look);
+    }
+  }
+  std::vector<Descriptor> descriptors;
+  for (int f : features) descriptors.push_back(frame.features[f].descriptor);
+  const int recognised = Reidentify(descriptors, lost, options_.reid);
+  if (recognised < 0) return registry_.Create(keyframes_ + 1);
+  if (!registry_.IsLive(recognised)) registry_.Revive(recognised);
+  return recognised;
+}
+
+void LabelTracker::RememberAppearance(const StereoFrame& frame, const std::vector<int>& labels) {
+  std::map<int, std::vector<Descriptor>> looks;
+  for (size_t f = 0; f < labels.size(); ++f) {
+    if (labels[f] > LabelRegistry::kStatic)
+      looks[labels[f]].push_back(frame.features[f].descriptor);
+  }
+  for (auto& [label, descriptors] : looks) {
+    if (int(descriptors.size()) >= options_.evidence.min_points) {
+      appearance_[label] = {keyframes_, std::move(descriptors)};
+    }
+  }
+  std::erase_if(appearance_, [&](const auto& entry) {
+    return keyframes_ - entry.second.keyframe > options_.reid.recall_keyframes ||
+           registry_.stats().at(entry.first).rejected;
+  });
+}
+
+void LabelTracker::LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const {
+  std::vector<Vec3> points, queries;
+  std::vector<Vec2> pixels, flat_queries;
+  std::vector<int> point_labels, pixel_labels, query_features, flat_features;
+  for (size_t f = 0; f < frame.features.size(); ++f) {
+    const FrameFeature& feature = frame.features[f];
+    const int label = (*labels)[f];
+    if (label >= 0) {
+      pixels.push_back(feature.pixel);
+      pixel_labels.push_back(label);
+      if (feature.HasStereo()) points.push_back(feature.point_cam), point_labels.push_back(label);
+    } else if (feature.HasStereo()) {
+      queries.push_back(feature.point_cam), query_features.push_back(int(f));
+    } else {
+      flat_queries.push_back(feature.pixel), flat_features.push_back(int(f));
+    }
+  }
+  const std::vector<int> found = KnnLabels(points, point_labels, queries, options_.knn);
+  for (size_t q = 0; q < queries.size(); ++q) (*labels)[query_features[q]] = found[q];
+  // Features without depth: from the labelled features around them in the image (those just
+  // labelled by their 3D neighbours included).
+  for (size_t q = 0; q < queries.size(); ++q) {
+    if (found[q] >= 0)
+      pixels.push_back(frame.features[query_features[q]].pixel), pixel_labels.push_back(found[q]);
+  }
+  const std::vector<int> flat = ImageKnnLabels(pixels, pixel_labels, flat_queries, options_.knn);
+  for (size_t q = 0; q < flat_queries.size(); ++q) (*labels)[flat_features[q]] = flat[q];
+}
+
+void LabelTracker::Remember(const StereoFrame& frame, const std::vector<int>& labels) {
+  window_.push_front({frame, labels});
+  while (window_.size() > options_.vote.weights.size()) window_.pop_back();
+  // The history keeps the newest key frame old enough for the scan's baseline at the next key
+  // frame, and those since.
+  history_.push_front({frame, labels});
+  while (history_.size() > window_.size() &&
+         frame.index - history_[history_.size() - 2].frame.index >= options_.scan_baseline_frames) {
+    history_.pop_back();
+  }
+}
+
+}  // namespace mmvo

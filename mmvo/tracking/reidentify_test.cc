@@ -1,0 +1,61 @@
+#include "mmvo/tracking/reidentify.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+namespace mmvo {
+namespace {
+
+std::vector<Descriptor> Random(int count, uint32_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Descriptor> out(count);
+  for (Descriptor& d : out) d = {rng(), rng(), rng(), rng()};
+  return out;
+}
+
+// Flips `bits` random bits of each descriptor (another view of the same surface).
+std::vector<Descriptor> Seen(std::vector<Descriptor> look, int bits, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> bit(0, 255);
+  for (Descriptor& d : look) {
+    for (int b = 0; b < bits; ++b) {
+      const int k = bit(rng);
+      d[k / 64] ^= uint64_t{1} << (k % 64);
+    }
+  }
+  return look;
+}
+
+TEST(Reidentify, AMoverThatComesBackIsRecognised) {
+  const std::vector<Descriptor> box = Random(60, 1), crate = Random(60, 2);
+  const std::map<int, Appearance> lost = {{4, {10, box}}, {7, {12, crate}}};
+  // 40 of the box's old features seen again (20 bits changed each), plus 30 new ones.
+  std::vector<Descriptor> now = Seen({box.begin(), box.begin() + 40}, 20, 3);
+  for (const Descriptor& d : Random(30, 4)) now.push_back(d);
+  EXPECT_EQ(Reidentify(now, lost, {}), 4);
+}
+
+TEST(Reidentify, AnUnknownMoverIsNot) {
+  const std::map<int, Appearance> lost = {{4, {10, Random(60, 1)}}};
+  EXPECT_EQ(Reidentify(Random(70, 5), lost, {}), -1);
+  EXPECT_EQ(Reidentify(Random(70, 5), {}, {}), -1);
+}
+
+TEST(Reidentify, TooFewMatchesAreNotEnough) {
+  const std::vector<Descriptor> box = Random(60, 1);
+  ReidOptions o;
+  o.min_matches = 12;
+  std::vector<Descriptor> now = Seen({box.begin(), box.begin() + 10}, 10, 6);
+  EXPECT_EQ(Reidentify(now, {{4, {10, box}}}, o), -1) << "10 matches";
+  o.min_share = 0.5;
+  o.min_matches = 5;
+  for (const Descriptor& d : Random(30, 7)) now.push_back(d);
+  EXPECT_EQ(Reidentify(now, {{4, {10, box}}}, o), -1) << "10 of 40 features: below half";
+  o.ratio = 0;
+  EXPECT_THROW(Reidentify(now, {}, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mmvo
