@@ -59,14 +59,14 @@ TEST(Gate, BoxCrossingTheView) {
 
 // The first 15 s of sequence III: the box walks ahead of the robot, slowly at first
 // (0.06-0.16 m/s in the first 7 s). The robot's bounds, detection and ID switches are the
-// acceptance's; misclassification and false objects are not met yet (measured 3.3 % and 2 on
+// acceptance's; misclassification and false objects are not met yet (measured 3.2 % and 1 on
 // this gate; acceptance 3 % and none), so their bounds here guard today's figures against
 // regression and move down as the method improves.
 TEST(Gate, StartOfSequenceThree) {
   Bounds b;
   b.max_id_switches = 1;
   b.max_misclassification = 0.035;
-  b.max_false_objects = 2;
+  b.max_false_objects = 1;
   ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq3_l_shaped_one_box.yaml", 450), b);
 }
 

@@ -98,6 +98,8 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"tracking.reid.ratio", &t.reid.ratio},
       {"tracking.reid.min_matches", &t.reid.min_matches},
       {"tracking.reid.min_share", &t.reid.min_share},
+      {"tracking.reid.look_spacing_keyframes", &t.reid.look_spacing_keyframes},
+      {"tracking.reid.max_looks", &t.reid.max_looks},
       {"tracking.scan_baseline_frames", &t.scan_baseline_frames},
       {"tracking.scan_min_frames", &t.scan_min_frames},
       {"tracking.scan.neighbour_radius_m", &t.scan.neighbour_radius_m},

@@ -59,14 +59,13 @@ class Labeller {
       all.static_usable.assign(frame.features.size(), 1);
       return all;
     }
-    // How static points move from the last key frame into this frame, by the robot's own
+    // How static points move from an earlier frame into this one, by the robot's own
     // constant-velocity prediction.
-    std::optional<Pose3> static_motion;
-    const int last = tracker_->last_keyframe_frame();
-    if (last >= 0 && last < int(ref_from_cam.size())) {
-      static_motion = odometry.PredictedRefFromCam().inverse() * ref_from_cam[last];
-    }
-    FrameLabels labels = tracker_->Process(frame, static_motion);
+    const StaticPrediction prediction = [&](int earlier) -> std::optional<Pose3> {
+      if (earlier < 0 || earlier >= int(ref_from_cam.size())) return std::nullopt;
+      return odometry.PredictedRefFromCam().inverse() * ref_from_cam[earlier];
+    };
+    FrameLabels labels = tracker_->Process(frame, prediction);
     AddTimes(labels.timings, times);
     *keyframes += labels.keyframe;
     return labels;

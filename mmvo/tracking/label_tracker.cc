@@ -82,8 +82,7 @@ LabelTracker::LabelTracker(const StereoRig& rig, const LabelTrackerOptions& opti
       segmenter_(options.segmentation),
       registry_(options.retire_after_keyframes) {}
 
-FrameLabels LabelTracker::Process(const StereoFrame& frame,
-                                  const std::optional<Pose3>& static_motion) {
+FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPrediction& prediction) {
   FrameLabels out;
   if (window_.empty()) {
     // The first frame is a key frame; until a segmentation says otherwise, its stereo points
@@ -108,7 +107,7 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame,
                  (int(matches.size()) < options_.keyframe_min_matches &&
                   frames_since_keyframe_ >= options_.keyframe_min_interval);
   if (out.keyframe) {
-    LabelKeyframe(frame, matches, static_motion, &out);
+    LabelKeyframe(frame, matches, prediction, &out);
     return out;
   }
   start = Clock::now();
@@ -121,7 +120,9 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame,
 }
 
 void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
-                                 const std::optional<Pose3>& static_motion, FrameLabels* out) {
+                                 const StaticPrediction& prediction, FrameLabels* out) {
+  const std::optional<Pose3> static_motion =
+      prediction ? prediction(last_keyframe_frame()) : std::nullopt;
   std::vector<Correspondence> correspondences;
   correspondences.reserve(matches.size());
   for (const FeatureMatch& m : matches) {
@@ -160,7 +161,8 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
       correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}};
   points.voted.reserve(matches.size());
   for (const FeatureMatch& m : matches) points.voted.push_back(labels[m.to]);
-  LongBaseline baseline = MakeLongBaseline(frame, window_matches, labels, &out->timings.match_ms);
+  LongBaseline baseline =
+      MakeLongBaseline(frame, window_matches, labels, prediction, &out->timings.match_ms);
   points.distinct_elsewhere = MoversApart(&baseline, labels);
   const ResolvedLabels resolved = ResolveLabels(points, options_.evidence);
   for (size_t i = 0; i < matches.size(); ++i) labels[matches[i].to] = resolved.labels[i];
@@ -260,7 +262,7 @@ std::vector<PassedLabels> LabelTracker::PassedByWindow(
 
 LabelTracker::LongBaseline LabelTracker::MakeLongBaseline(
     const StereoFrame& frame, const std::vector<std::vector<FeatureMatch>>& window_matches,
-    const std::vector<int>& labels, double* match_ms) const {
+    const std::vector<int>& labels, const StaticPrediction& prediction, double* match_ms) const {
   LongBaseline b;
   const Keyframe* scan_keyframe = ScanKeyframe(frame);
   if (!scan_keyframe) return b;
@@ -282,6 +284,14 @@ LabelTracker::LongBaseline LabelTracker::MakeLongBaseline(
     b.matches.push_back(m);
     b.correspondences.push_back(StereoCorrespondence(
         p.point_cam, p.sigma_z_m, q.point_cam, q.sigma_z_m, rig_.left.fx, options_.pixel_sigma));
+  }
+  // The robot's prediction anchors the static motion: a mover that took the static label
+  // moves otherwise over the long baseline, and its points are left out of the fit.
+  const std::optional<Pose3> predicted = prediction ? prediction(old.index) : std::nullopt;
+  if (predicted) {
+    std::erase_if(static_points, [&](int i) {
+      return NormalisedResidual2(b.correspondences[i], *predicted) > options_.evidence.inlier_chi2;
+    });
   }
   b.valid = FitStaticMotion(b.correspondences, static_points, options_.evidence.inlier_chi2,
                             &b.static_motion);
@@ -506,7 +516,7 @@ void LabelTracker::RememberAppearance(const StereoFrame& frame, const std::vecto
   }
   for (auto& [label, descriptors] : looks) {
     if (int(descriptors.size()) >= options_.evidence.min_points) {
-      appearance_[label] = {keyframes_, std::move(descriptors)};
+      AddLook(keyframes_, std::move(descriptors), options_.reid, &appearance_[label]);
     }
   }
   std::erase_if(appearance_, [&](const auto& entry) {

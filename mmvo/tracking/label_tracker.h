@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ struct LabelTrackerOptions {
   std::string Check() const;        // empty when valid
 };
 
+// The robot's own prediction of how static points move from an earlier frame into the frame
+// being labelled (to = motion * from): its odometry's pose of the earlier frame and its
+// constant-velocity prediction of this one. Empty (std::nullopt) where it has none.
+using StaticPrediction = std::function<std::optional<Pose3>(int earlier_frame)>;
+
 struct TrackerTimings {
   double match_ms = 0;         // descriptor matching to the key frames
   double segmentation_ms = 0;  // motion segmentation on key frames
@@ -88,12 +94,10 @@ class LabelTracker {
  public:
   // Throws std::invalid_argument for invalid options.
   LabelTracker(const StereoRig& rig, const LabelTrackerOptions& options);
-  // Labels of the next frame of the sequence (frames in order). `static_motion`, when given, is
-  // the robot's own prediction of how static points move from the last key frame's camera into
-  // this frame's (to = motion * from; its odometry on the static label, constant velocity): the
-  // static world is what moves so, and a cluster that does is static whatever its votes.
-  FrameLabels Process(const StereoFrame& frame,
-                      const std::optional<Pose3>& static_motion = std::nullopt);
+  // Labels of the next frame of the sequence (frames in order). `prediction`, when given, is
+  // the robot's own (its odometry on the static label): the static world is what moves so, and
+  // a cluster that does is static whatever its votes.
+  FrameLabels Process(const StereoFrame& frame, const StaticPrediction& prediction = {});
   // The frame index of the last key frame, -1 before the first frame.
   int last_keyframe_frame() const { return window_.empty() ? -1 : window_.front().frame.index; }
   const LabelRegistry& registry() const { return registry_; }
@@ -109,7 +113,7 @@ class LabelTracker {
   // The match options between two frames: the flow gate grows with their gap.
   DescriptorMatchOptions MatchOptions(const StereoFrame& from, const StereoFrame& to) const;
   void LabelKeyframe(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
-                     const std::optional<Pose3>& static_motion, FrameLabels* out);
+                     const StaticPrediction& prediction, FrameLabels* out);
   // Per current feature, the label its match carries in each window key frame, newest first;
   // `window_matches` receives the matches to each window key frame.
   std::vector<PassedLabels> PassedByWindow(
@@ -126,7 +130,8 @@ class LabelTracker {
   };
   LongBaseline MakeLongBaseline(const StereoFrame& frame,
                                 const std::vector<std::vector<FeatureMatch>>& window_matches,
-                                const std::vector<int>& labels, double* match_ms) const;
+                                const std::vector<int>& labels, const StaticPrediction& prediction,
+                                double* match_ms) const;
   std::map<int, bool> MoversApart(LongBaseline* baseline, const std::vector<int>& labels) const;
   // The groups of static points that the scan finds moving apart join the mover whose motion
   // they share, or become new candidates; the window's key frames learn their label too (the

@@ -1,5 +1,7 @@
 #include "mmvo/tracking/reidentify.h"
 
+#include <algorithm>
+
 #include "mmvo/io/check_options.h"
 
 namespace mmvo {
@@ -31,7 +33,25 @@ std::string ReidOptions::Check() const {
   if (max_hamming < 0 || !(ratio > 0 && ratio <= 1)) return "max_hamming >= 0, ratio in (0, 1]";
   if (min_matches < 1) return "min_matches must be >= 1";
   if (!(min_share >= 0 && min_share <= 1)) return "min_share must be in [0, 1]";
+  if (look_spacing_keyframes < 1 || max_looks < 1) {
+    return "look_spacing_keyframes and max_looks must be >= 1";
+  }
   return "";
+}
+
+void AddLook(int keyframe, std::vector<Descriptor> look, const ReidOptions& o, Appearance* a) {
+  a->keyframe = keyframe;
+  a->looks.insert(a->looks.begin(), std::move(look));
+  a->look_keyframes.insert(a->look_keyframes.begin(), keyframe);
+  // The newest look is always kept; the one before it stays only if it is at least the
+  // spacing newer than the next older one, so the older looks are spread over the mover's
+  // life.
+  if (a->looks.size() >= 3 &&
+      a->look_keyframes[1] - a->look_keyframes[2] < o.look_spacing_keyframes) {
+    a->looks.erase(a->looks.begin() + 1);
+    a->look_keyframes.erase(a->look_keyframes.begin() + 1);
+  }
+  if (int(a->looks.size()) > o.max_looks) a->looks.pop_back(), a->look_keyframes.pop_back();
 }
 
 int Reidentify(const std::vector<Descriptor>& features, const std::map<int, Appearance>& lost,
@@ -39,7 +59,10 @@ int Reidentify(const std::vector<Descriptor>& features, const std::map<int, Appe
   CheckOptions(o, "re-identification options");
   int best = -1, best_matches = 0;
   for (const auto& [label, look] : lost) {
-    const int matched = Matches(features, look.descriptors, o);
+    int matched = 0;
+    for (const std::vector<Descriptor>& one : look.looks) {
+      matched = std::max(matched, Matches(features, one, o));
+    }
     if (matched > best_matches) best = label, best_matches = matched;
   }
   const bool enough =

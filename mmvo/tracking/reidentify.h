@@ -18,17 +18,29 @@ struct ReidOptions {
   double ratio = 0.8;         // and below this share of the second best in the same mover
   int min_matches = 12;       // a mover comes back with at least this many matches [count]
   double min_share = 0.15;    // which are at least this share of the new motion's features
-  std::string Check() const;  // empty when valid
+  // A mover comes back seen from elsewhere (BRIEF does not match across large changes of
+  // scale): its looks of several key frames are kept, the newest and older ones at least
+  // look_spacing_keyframes apart, at most max_looks.
+  int look_spacing_keyframes = 5;  // [key frames]
+  int max_looks = 8;               // [count]
+  std::string Check() const;       // empty when valid
 };
 
-// A mover's look: the descriptors of its features in the last key frame that had enough.
+// A mover's appearance: the descriptors of its features in some key frames that had enough
+// of them, newest first.
 struct Appearance {
-  int keyframe = 0;
-  std::vector<Descriptor> descriptors;
+  int keyframe = 0;  // the last key frame it was seen in
+  std::vector<std::vector<Descriptor>> looks;
+  std::vector<int> look_keyframes;  // the key frame of each look
 };
 
-// The label among `lost` whose appearance `features` match best, when the match is good
-// enough; -1 otherwise. Ties go to the lower label.
+// Adds the look of key frame `keyframe` (not older than the appearance's) and thins the older
+// ones as the options say.
+void AddLook(int keyframe, std::vector<Descriptor> look, const ReidOptions& options,
+             Appearance* appearance);
+
+// The label among `lost` whose appearance `features` match best (its best look), when the
+// match is good enough; -1 otherwise. Ties go to the lower label.
 int Reidentify(const std::vector<Descriptor>& features, const std::map<int, Appearance>& lost,
                const ReidOptions& options);
 

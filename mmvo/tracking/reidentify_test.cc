@@ -30,7 +30,7 @@ std::vector<Descriptor> Seen(std::vector<Descriptor> look, int bits, uint32_t se
 
 TEST(Reidentify, AMoverThatComesBackIsRecognised) {
   const std::vector<Descriptor> box = Random(60, 1), crate = Random(60, 2);
-  const std::map<int, Appearance> lost = {{4, {10, box}}, {7, {12, crate}}};
+  const std::map<int, Appearance> lost = {{4, {10, {box}, {10}}}, {7, {12, {crate}, {12}}}};
   // 40 of the box's old features seen again (20 bits changed each), plus 30 new ones.
   std::vector<Descriptor> now = Seen({box.begin(), box.begin() + 40}, 20, 3);
   for (const Descriptor& d : Random(30, 4)) now.push_back(d);
@@ -38,7 +38,7 @@ TEST(Reidentify, AMoverThatComesBackIsRecognised) {
 }
 
 TEST(Reidentify, AnUnknownMoverIsNot) {
-  const std::map<int, Appearance> lost = {{4, {10, Random(60, 1)}}};
+  const std::map<int, Appearance> lost = {{4, {10, {Random(60, 1)}, {10}}}};
   EXPECT_EQ(Reidentify(Random(70, 5), lost, {}), -1);
   EXPECT_EQ(Reidentify(Random(70, 5), {}, {}), -1);
 }
@@ -48,13 +48,32 @@ TEST(Reidentify, TooFewMatchesAreNotEnough) {
   ReidOptions o;
   o.min_matches = 12;
   std::vector<Descriptor> now = Seen({box.begin(), box.begin() + 10}, 10, 6);
-  EXPECT_EQ(Reidentify(now, {{4, {10, box}}}, o), -1) << "10 matches";
+  EXPECT_EQ(Reidentify(now, {{4, {10, {box}, {10}}}}, o), -1) << "10 matches";
   o.min_share = 0.5;
   o.min_matches = 5;
   for (const Descriptor& d : Random(30, 7)) now.push_back(d);
-  EXPECT_EQ(Reidentify(now, {{4, {10, box}}}, o), -1) << "10 of 40 features: below half";
+  EXPECT_EQ(Reidentify(now, {{4, {10, {box}, {10}}}}, o), -1) << "10 of 40 features: below half";
   o.ratio = 0;
   EXPECT_THROW(Reidentify(now, {}, o), std::invalid_argument);
+}
+
+TEST(Reidentify, AMoverSeenFromElsewhereMatchesAnOlderLook) {
+  const std::vector<Descriptor> near = Random(60, 1), far = Random(60, 2);
+  Appearance a;
+  AddLook(3, far, {}, &a);
+  AddLook(9, near, {}, &a);
+  std::vector<Descriptor> now = Seen({far.begin(), far.begin() + 30}, 20, 8);
+  EXPECT_EQ(Reidentify(now, {{4, a}}, {}), 4) << "the far look of key frame 3";
+}
+
+TEST(Reidentify, LooksAreSpreadOverTheMoversLife) {
+  ReidOptions o;
+  o.look_spacing_keyframes = 5;
+  o.max_looks = 3;
+  Appearance a;
+  for (int k = 1; k <= 20; ++k) AddLook(k, Random(1, uint32_t(k)), o, &a);
+  EXPECT_EQ(a.keyframe, 20);
+  EXPECT_EQ(a.look_keyframes, (std::vector<int>{20, 16, 11})) << "newest, then 5 apart";
 }
 
 }  // namespace
