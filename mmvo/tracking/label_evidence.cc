@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "mmvo/io/check_options.h"
@@ -50,6 +51,11 @@ void FitVotedMovers(const KeyframePoints& p, const LabelEvidenceOptions& o, Reso
   }
 }
 
+const Pose3* Find(const std::map<int, Pose3>& motions, int label) {
+  const auto found = motions.find(label);
+  return found == motions.end() ? nullptr : &found->second;
+}
+
 }  // namespace
 
 std::string LabelEvidenceOptions::Check() const {
@@ -71,10 +77,29 @@ ResolvedLabels ResolveLabels(const KeyframePoints& p, const LabelEvidenceOptions
     if (apart) out.distinct[label] = true;
   }
   out.labels.assign(p.correspondences.size(), -1);
+  // The labels with a history here (a cluster label no point voted for is new) and the static
+  // cluster's motion.
+  const std::set<int> voted_labels(p.voted.begin(), p.voted.end());
+  const Pose3* static_motion = nullptr;
+  for (size_t c = 0; c < p.cluster_label.size(); ++c) {
+    if (p.cluster_label[c] == kStatic && !static_motion) static_motion = &p.cluster_motion[c];
+  }
   for (size_t i = 0; i < p.correspondences.size(); ++i) {
     const int cluster_label = p.cluster[i] >= 0 ? p.cluster_label[p.cluster[i]] : -1;
     const int voted = p.voted[i];
     int& label = out.labels[i];
+    if (voted >= kStatic && cluster_label > kStatic && cluster_label != voted &&
+        voted_labels.count(cluster_label)) {
+      // A known mover's cluster takes a point with another history only on clear evidence: the
+      // cluster's motion may be a compromise of bodies the segmentation could not split.
+      const Pose3* own = voted == kStatic ? static_motion : Find(out.motions, voted);
+      if (own) {
+        const Correspondence& c = p.correspondences[i];
+        const double other = NormalisedResidual2(c, p.cluster_motion[p.cluster[i]]);
+        label = other + o.keep_margin_chi2 < NormalisedResidual2(c, *own) ? cluster_label : voted;
+        continue;
+      }
+    }
     if (voted <= kStatic || cluster_label == voted) {
       // No history, or a static one: the motion this key frame shows decides.
       label = cluster_label >= 0 ? cluster_label : voted;

@@ -35,8 +35,11 @@ struct LabelEvidenceOptions {
 // One key frame's points (correspondences to the last key frame). A point voted for a mover but
 // clustered with another label keeps the mover's label when the mover's points are distinct as
 // a group and the point fits the mover's motion within inlier_chi2 and at most
-// keep_margin_chi2 worse than its cluster's; otherwise its cluster decides. An outlier of the
-// segmentation keeps its history.
+// keep_margin_chi2 worse than its cluster's; otherwise its cluster decides. A point with a
+// history (static or a mover) in the cluster of another known mover takes that mover's label
+// only if the cluster's motion fits it keep_margin_chi2 better than its own label's motion (the
+// static cluster's, or its mover's own): a cluster may mix bodies the segmentation could not
+// split. An outlier of the segmentation keeps its history.
 struct KeyframePoints {
   std::span<const Correspondence> correspondences;
   std::vector<int> cluster;           // per correspondence: its cluster, or -1 (outlier)

@@ -97,6 +97,31 @@ TEST(ResolveLabels, StaticPointsInANewClusterTakeItsLabel) {
   EXPECT_TRUE(r.distinct.empty()) << "no mover label voted";
 }
 
+TEST(ResolveLabels, AKnownMoversClusterTakesOnlyPointsThatFitItClearlyBetter) {
+  // The segmentation put 20 ground points (static history) and the box (label 3) in one cluster
+  // with the box's motion: the ground points fit the ground's own cluster, and stay static.
+  Scene s = OneCluster(Shift(0, -0.1), Shift(0.3, -0.1), 7);
+  s.points.cluster_label = {0, 3};
+  s.points.cluster_motion = {Shift(0, -0.1), Shift(0.3, -0.1)};
+  for (int i = 200; i < 230; ++i) s.points.cluster[i] = 1;
+  for (int i = 0; i < 20; ++i) s.points.cluster[i] = 1;
+  const ResolvedLabels r = ResolveLabels(s.points, {});
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(r.labels[i], 0) << i;
+  for (int i = 200; i < 230; ++i) EXPECT_EQ(r.labels[i], 3) << i;
+}
+
+TEST(ResolveLabels, AMoverKeepsItsPointsInAnotherMoversCluster) {
+  // Label 3's box moves 0.3 m sideways, label 8's points are in the cluster too: its motion
+  // (0.1 m) fits them no better than their own.
+  Scene s = OneCluster(Shift(0, -0.1), Shift(0.3, -0.1), 8);
+  s.points.cluster_label = {0, 8};
+  s.points.cluster_motion = {Shift(0, -0.1), Shift(0.1, -0.1)};
+  for (int i = 200; i < 230; ++i) s.points.cluster[i] = 1;
+  for (int i = 0; i < 10; ++i) s.points.voted[i] = 8, s.points.cluster[i] = 1;
+  const ResolvedLabels r = ResolveLabels(s.points, {});
+  for (int i = 200; i < 230; ++i) EXPECT_EQ(r.labels[i], 3) << i;
+}
+
 TEST(ResolveLabels, RefusesInconsistentInput) {
   Scene s = OneCluster(Shift(0, -0.1), Shift(0, -0.1), 5);
   s.points.voted.pop_back();

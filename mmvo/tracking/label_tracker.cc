@@ -27,6 +27,12 @@ double Extent(const std::vector<Vec3>& points) {
   return span.norm();
 }
 
+Vec3 Centroid(const std::vector<Vec3>& points) {
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& p : points) sum += p;
+  return points.empty() ? sum : Vec3(sum / double(points.size()));
+}
+
 // The labels the matched features of `to` take from `from`; -1 where unmatched.
 std::vector<int> PassLabels(const std::vector<FeatureMatch>& matches,
                             const std::vector<int>& from_labels, size_t to_features) {
@@ -123,6 +129,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
                                  const StaticPrediction& prediction, FrameLabels* out) {
   const std::optional<Pose3> static_motion =
       prediction ? prediction(last_keyframe_frame()) : std::nullopt;
+  prediction_ = prediction ? &prediction : nullptr;
   std::vector<Correspondence> correspondences;
   correspondences.reserve(matches.size());
   for (const FeatureMatch& m : matches) {
@@ -143,6 +150,15 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
       VoteLabels(int(frame.features.size()), passed, options_.vote);
   out->timings.vote_ms = MsSince(start);
 
+  // Movers whose points are still in view are not lost: a new motion does not continue them.
+  std::map<int, int> voted_points;
+  for (const LabelVote& v : votes) {
+    if (v.Continues(options_.vote) && v.best > LabelRegistry::kStatic) ++voted_points[v.best];
+  }
+  in_view_.clear();
+  for (const auto& [label, count] : voted_points) {
+    if (count >= options_.evidence.min_points) in_view_.insert(label);
+  }
   start = Clock::now();
   const std::vector<int> cluster_label =
       ClusterLabels(frame, matches, correspondences, segmentation, votes, static_motion);
@@ -161,8 +177,8 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
       correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}};
   points.voted.reserve(matches.size());
   for (const FeatureMatch& m : matches) points.voted.push_back(labels[m.to]);
-  LongBaseline baseline =
-      MakeLongBaseline(frame, window_matches, labels, prediction, &out->timings.match_ms);
+  LongBaseline baseline = MakeLongBaseline(frame, ScanKeyframe(frame), window_matches, labels,
+                                           prediction, &out->timings.match_ms);
   points.distinct_elsewhere = MoversApart(&baseline, labels);
   const ResolvedLabels resolved = ResolveLabels(points, options_.evidence);
   for (size_t i = 0; i < matches.size(); ++i) labels[matches[i].to] = resolved.labels[i];
@@ -178,6 +194,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   RememberAppearance(frame, labels);
   Publish(labels, out);
   Remember(frame, labels);
+  prediction_ = nullptr;
 }
 
 void LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& matches,
@@ -261,10 +278,10 @@ std::vector<PassedLabels> LabelTracker::PassedByWindow(
 }
 
 LabelTracker::LongBaseline LabelTracker::MakeLongBaseline(
-    const StereoFrame& frame, const std::vector<std::vector<FeatureMatch>>& window_matches,
-    const std::vector<int>& labels, const StaticPrediction& prediction, double* match_ms) const {
+    const StereoFrame& frame, const Keyframe* scan_keyframe,
+    const std::vector<std::vector<FeatureMatch>>& window_matches, const std::vector<int>& labels,
+    const StaticPrediction& prediction, double* match_ms) const {
   LongBaseline b;
-  const Keyframe* scan_keyframe = ScanKeyframe(frame);
   if (!scan_keyframe) return b;
   const StereoFrame& old = scan_keyframe->frame;
   std::vector<FeatureMatch> matches;
@@ -493,7 +510,8 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
                                   const std::vector<int>& taken) {
   std::map<int, Appearance> lost;
   for (const auto& [label, look] : appearance_) {
-    const bool held = std::find(taken.begin(), taken.end(), label) != taken.end();
+    const bool held =
+        std::find(taken.begin(), taken.end(), label) != taken.end() || in_view_.count(label);
     const LabelStats& s = registry_.stats().at(label);
     if (!held && s.confirmed && !s.rejected &&
         keyframes_ + 1 - look.keyframe <= options_.reid.recall_keyframes) {
@@ -502,7 +520,25 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
   }
   std::vector<Descriptor> descriptors;
   for (int f : features) descriptors.push_back(frame.features[f].descriptor);
-  const int recognised = Reidentify(descriptors, lost, options_.reid);
+  int recognised = Reidentify(descriptors, lost, options_.reid);
+  if (recognised < 0 && prediction_) {
+    // Not by its look: by where a lost mover was last seen, carried by the robot's motion.
+    std::vector<Sighting> sightings;
+    for (const auto& [label, look] : lost) {
+      const auto seen = last_seen_.find(label);
+      if (seen == last_seen_.end()) continue;
+      const std::optional<Pose3> moved = (*prediction_)(seen->second.frame);
+      if (moved)
+        sightings.push_back({label, *moved * seen->second.centroid, seen->second.radius_m});
+    }
+    std::vector<Vec3> points;
+    for (int f : features) {
+      if (frame.features[f].HasStereo()) points.push_back(frame.features[f].point_cam);
+    }
+    if (!points.empty()) {
+      recognised = ReidentifyByPosition(Centroid(points), sightings, options_.reid);
+    }
+  }
   if (recognised < 0) return registry_.Create(keyframes_ + 1);
   if (!registry_.IsLive(recognised)) registry_.Revive(recognised);
   return recognised;
@@ -510,9 +546,16 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
 
 void LabelTracker::RememberAppearance(const StereoFrame& frame, const std::vector<int>& labels) {
   std::map<int, std::vector<Descriptor>> looks;
+  std::map<int, std::vector<Vec3>> points;
   for (size_t f = 0; f < labels.size(); ++f) {
-    if (labels[f] > LabelRegistry::kStatic)
-      looks[labels[f]].push_back(frame.features[f].descriptor);
+    if (labels[f] <= LabelRegistry::kStatic) continue;
+    looks[labels[f]].push_back(frame.features[f].descriptor);
+    if (frame.features[f].HasStereo()) points[labels[f]].push_back(frame.features[f].point_cam);
+  }
+  for (const auto& [label, where] : points) {
+    if (int(where.size()) >= options_.evidence.min_points) {
+      last_seen_[label] = {frame.index, Centroid(where), Extent(where) / 2};
+    }
   }
   for (auto& [label, descriptors] : looks) {
     if (int(descriptors.size()) >= options_.evidence.min_points) {
@@ -523,6 +566,7 @@ void LabelTracker::RememberAppearance(const StereoFrame& frame, const std::vecto
     return keyframes_ - entry.second.keyframe > options_.reid.recall_keyframes ||
            registry_.stats().at(entry.first).rejected;
   });
+  std::erase_if(last_seen_, [&](const auto& entry) { return !appearance_.count(entry.first); });
 }
 
 void LabelTracker::LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const {

@@ -12,6 +12,7 @@
 #include <deque>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -128,7 +129,7 @@ class LabelTracker {
     bool valid = false;
     std::map<int, Pose3> mover_motions;  // per mover label apart from the static motion
   };
-  LongBaseline MakeLongBaseline(const StereoFrame& frame,
+  LongBaseline MakeLongBaseline(const StereoFrame& frame, const Keyframe* keyframe,
                                 const std::vector<std::vector<FeatureMatch>>& window_matches,
                                 const std::vector<int>& labels, const StaticPrediction& prediction,
                                 double* match_ms) const;
@@ -171,7 +172,15 @@ class LabelTracker {
   LabelRegistry registry_;
   std::deque<Keyframe> window_;           // newest first
   std::deque<Keyframe> history_;          // newest first: the window and the scan's key frame
-  std::map<int, Appearance> appearance_;  // each mover's look at its last key frame
+  std::map<int, Appearance> appearance_;  // each mover's looks over its last key frames
+  struct LastSeen {
+    int frame = -1;                // the key frame's frame index
+    Vec3 centroid = Vec3::Zero();  // its points' centre in that key frame's camera [m]
+    double radius_m = 0;
+  };
+  std::map<int, LastSeen> last_seen_;             // each mover's place at its last key frame
+  const StaticPrediction* prediction_ = nullptr;  // the current key frame's, while labelling
+  std::set<int> in_view_;  // movers the current key frame's votes still carry
   int keyframes_ = 0;
   int frames_since_keyframe_ = 0;
   bool static_chosen_ = false;

@@ -33,6 +33,7 @@ std::string ReidOptions::Check() const {
   if (max_hamming < 0 || !(ratio > 0 && ratio <= 1)) return "max_hamming >= 0, ratio in (0, 1]";
   if (min_matches < 1) return "min_matches must be >= 1";
   if (!(min_share >= 0 && min_share <= 1)) return "min_share must be in [0, 1]";
+  if (!(max_position_gap_m >= 0)) return "max_position_gap_m must be >= 0";
   if (look_spacing_keyframes < 1 || max_looks < 1) {
     return "look_spacing_keyframes and max_looks must be >= 1";
   }
@@ -68,6 +69,18 @@ int Reidentify(const std::vector<Descriptor>& features, const std::map<int, Appe
   const bool enough =
       best_matches >= o.min_matches && best_matches >= o.min_share * double(features.size());
   return enough ? best : -1;
+}
+
+int ReidentifyByPosition(const Vec3& centroid, const std::vector<Sighting>& sightings,
+                         const ReidOptions& o) {
+  CheckOptions(o, "re-identification options");
+  int best = -1;
+  double best_gap = 0;
+  for (const Sighting& s : sightings) {
+    const double gap = (s.centroid - centroid).norm() - s.radius_m;
+    if (gap <= o.max_position_gap_m && (best < 0 || gap < best_gap)) best = s.label, best_gap = gap;
+  }
+  return best;
 }
 
 }  // namespace mmvo

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mmvo/frontend/descriptor.h"
+#include "mmvo/geometry/pose.h"
 
 namespace mmvo {
 
@@ -23,7 +24,12 @@ struct ReidOptions {
   // look_spacing_keyframes apart, at most max_looks.
   int look_spacing_keyframes = 5;  // [key frames]
   int max_looks = 8;               // [count]
-  std::string Check() const;       // empty when valid
+  // A new motion whose points are centred within this of where a lost mover was last seen
+  // (carried into the current camera by the robot's own motion), plus that mover's radius,
+  // continues its label when no look matches: a spinning box shows other faces, a far one too
+  // few features to match [m].
+  double max_position_gap_m = 0.75;
+  std::string Check() const;  // empty when valid
 };
 
 // A mover's appearance: the descriptors of its features in some key frames that had enough
@@ -43,5 +49,17 @@ void AddLook(int keyframe, std::vector<Descriptor> look, const ReidOptions& opti
 // match is good enough; -1 otherwise. Ties go to the lower label.
 int Reidentify(const std::vector<Descriptor>& features, const std::map<int, Appearance>& lost,
                const ReidOptions& options);
+
+// Where a lost mover was last seen, in the current camera's frame.
+struct Sighting {
+  int label = -1;
+  Vec3 centroid = Vec3::Zero();  // centre of its points [m]
+  double radius_m = 0;           // half the diagonal of their box [m]
+};
+
+// The label among `sightings` whose centre is nearest `centroid`, within its radius plus
+// options.max_position_gap_m; -1 if none.
+int ReidentifyByPosition(const Vec3& centroid, const std::vector<Sighting>& sightings,
+                         const ReidOptions& options);
 
 }  // namespace mmvo

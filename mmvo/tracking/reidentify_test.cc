@@ -76,5 +76,15 @@ TEST(Reidentify, LooksAreSpreadOverTheMoversLife) {
   EXPECT_EQ(a.look_keyframes, (std::vector<int>{20, 16, 11})) << "newest, then 5 apart";
 }
 
+TEST(Reidentify, ByPositionTheNearestWithinItsRadiusAndTheGap) {
+  ReidOptions o;
+  o.max_position_gap_m = 0.5;
+  const std::vector<Sighting> seen = {{3, Vec3(0, 0, 4), 0.4}, {5, Vec3(1.5, 0, 4), 0.4}};
+  EXPECT_EQ(ReidentifyByPosition(Vec3(0.3, 0, 4.2), seen, o), 3);
+  EXPECT_EQ(ReidentifyByPosition(Vec3(1.2, 0, 4), seen, o), 5) << "0.3 m from 5, 1.2 from 3";
+  EXPECT_EQ(ReidentifyByPosition(Vec3(0.75, 0, 6), seen, o), -1) << "2 m from both";
+  EXPECT_EQ(ReidentifyByPosition(Vec3(0, 0, 4), {}, o), -1);
+}
+
 }  // namespace
 }  // namespace mmvo
