@@ -90,7 +90,7 @@ LabelTracker::LabelTracker(const StereoRig& rig, const LabelTrackerOptions& opti
 
 FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPrediction& prediction) {
   FrameLabels out;
-  if (window_.empty()) {
+  if (history_.empty()) {
     // The first frame is a key frame; until a segmentation says otherwise, its stereo points
     // are the static world.
     out.keyframe = true;
@@ -105,7 +105,7 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
   }
   auto start = Clock::now();
   const std::vector<FeatureMatch> matches =
-      MatchFeatures(window_.front().frame, frame, MatchOptions(window_.front().frame, frame));
+      MatchFeatures(history_.front().frame, frame, MatchOptions(history_.front().frame, frame));
   out.timings.match_ms = MsSince(start);
   out.matched_last_keyframe = int(matches.size());
   ++frames_since_keyframe_;
@@ -117,7 +117,7 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
     return out;
   }
   start = Clock::now();
-  std::vector<int> labels = PassLabels(matches, window_.front().labels, frame.features.size());
+  std::vector<int> labels = PassLabels(matches, history_.front().labels, frame.features.size());
   LabelNewPoints(frame, &labels);
   out.timings.vote_ms = MsSince(start);
   registry_.ObserveFrame(frame.index, labels, -1);
@@ -133,7 +133,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   std::vector<Correspondence> correspondences;
   correspondences.reserve(matches.size());
   for (const FeatureMatch& m : matches) {
-    const FrameFeature &p = window_.front().frame.features[m.from], &q = frame.features[m.to];
+    const FrameFeature &p = history_.front().frame.features[m.from], &q = frame.features[m.to];
     correspondences.push_back(StereoCorrespondence(
         p.point_cam, p.sigma_z_m, q.point_cam, q.sigma_z_m, rig_.left.fx, options_.pixel_sigma));
   }
@@ -259,8 +259,8 @@ std::vector<PassedLabels> LabelTracker::PassedByWindow(
     std::vector<std::vector<FeatureMatch>>* window_matches) const {
   window_matches->clear();
   std::vector<PassedLabels> passed;
-  for (size_t j = 0; j < window_.size(); ++j) {
-    const Keyframe& keyframe = window_[j];
+  for (size_t j = 0; j < WindowSize(); ++j) {
+    const Keyframe& keyframe = history_[j];
     if (j == 0) {
       passed.push_back(PassLabels(to_newest, keyframe.labels, frame.features.size()));
       window_matches->push_back(to_newest);
@@ -285,8 +285,8 @@ LabelTracker::LongBaseline LabelTracker::MakeLongBaseline(
   if (!scan_keyframe) return b;
   const StereoFrame& old = scan_keyframe->frame;
   std::vector<FeatureMatch> matches;
-  for (size_t j = 0; j < window_.size() && j < window_matches.size(); ++j) {
-    if (window_[j].frame.index == old.index) matches = window_matches[j];
+  for (size_t j = 0; j < window_matches.size(); ++j) {
+    if (history_[j].frame.index == old.index) matches = window_matches[j];
   }
   if (matches.empty()) {
     const auto start = Clock::now();
@@ -359,9 +359,9 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
     if (label < 0) label = NewOrRecognised(frame, features, taken), taken.push_back(label);
     std::vector<int> in_frame(labels->size(), 0);
     for (int f : features) (*labels)[f] = label, in_frame[f] = 1;
-    for (size_t j = 0; j < window_matches.size() && j < window_.size(); ++j) {
+    for (size_t j = 0; j < window_matches.size(); ++j) {
       for (const FeatureMatch& m : window_matches[j]) {
-        int& old = window_[j].labels[m.from];
+        int& old = history_[j].labels[m.from];
         if (in_frame[m.to] && old == LabelRegistry::kStatic) old = label;
       }
     }
@@ -599,12 +599,10 @@ void LabelTracker::LabelNewPoints(const StereoFrame& frame, std::vector<int>* la
 }
 
 void LabelTracker::Remember(const StereoFrame& frame, const std::vector<int>& labels) {
-  window_.push_front({frame, labels});
-  while (window_.size() > options_.vote.weights.size()) window_.pop_back();
-  // The history keeps the newest key frame old enough for the scan's baseline at the next key
-  // frame, and those since.
+  // The key frames kept: the vote's window, and the newest one old enough for the scan's
+  // baseline at the next key frame with those since.
   history_.push_front({frame, labels});
-  while (history_.size() > window_.size() &&
+  while (history_.size() > options_.vote.weights.size() &&
          frame.index - history_[history_.size() - 2].frame.index >= options_.scan_baseline_frames) {
     history_.pop_back();
   }

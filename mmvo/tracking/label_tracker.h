@@ -8,6 +8,7 @@
 // One tracker follows one sequence; it holds no global state.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -100,7 +101,7 @@ class LabelTracker {
   // a cluster that does is static whatever its votes.
   FrameLabels Process(const StereoFrame& frame, const StaticPrediction& prediction = {});
   // The frame index of the last key frame, -1 before the first frame.
-  int last_keyframe_frame() const { return window_.empty() ? -1 : window_.front().frame.index; }
+  int last_keyframe_frame() const { return history_.empty() ? -1 : history_.front().frame.index; }
   const LabelRegistry& registry() const { return registry_; }
   int keyframes() const { return keyframes_; }
 
@@ -170,8 +171,9 @@ class LabelTracker {
   LabelTrackerOptions options_;
   PermutationSegmenter segmenter_;
   LabelRegistry registry_;
-  std::deque<Keyframe> window_;           // newest first
-  std::deque<Keyframe> history_;          // newest first: the window and the scan's key frame
+  // Key frames, newest first: the vote's window (the first WindowSize()), then the scan's.
+  std::deque<Keyframe> history_;
+  size_t WindowSize() const { return std::min(history_.size(), options_.vote.weights.size()); }
   std::map<int, Appearance> appearance_;  // each mover's looks over its last key frames
   struct LastSeen {
     int frame = -1;                // the key frame's frame index
