@@ -1,5 +1,8 @@
 #include "mmvo/frontend/descriptor_matcher.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "mmvo/io/check_options.h"
 
 namespace mmvo {
@@ -8,12 +11,12 @@ namespace {
 // The index of the best stereo feature of `to` for feature `i` of `from`, or -1 when it fails
 // a gate. Ties keep the lower index.
 int BestMatch(const StereoFrame& from, int i, const StereoFrame& to,
-              const DescriptorMatchOptions& o) {
+              const DescriptorMatchOptions& o, const std::vector<uint8_t>* to_usable) {
   const FrameFeature& feature = from.features[i];
   int best = -1, best_distance = 1 << 30, second_distance = 1 << 30;
   for (int j = 0; j < int(to.features.size()); ++j) {
     const FrameFeature& candidate = to.features[j];
-    if (!candidate.HasStereo()) continue;
+    if (!candidate.HasStereo() || (to_usable && !(*to_usable)[j])) continue;
     if ((candidate.pixel - feature.pixel).norm() > o.max_flow_px) continue;
     const int d = HammingDistance(feature.descriptor, candidate.descriptor);
     if (d < best_distance) {
@@ -37,14 +40,54 @@ std::string DescriptorMatchOptions::Check() const {
 }
 
 std::vector<FeatureMatch> MatchFeatures(const StereoFrame& from, const StereoFrame& to,
-                                        const DescriptorMatchOptions& o) {
+                                        const DescriptorMatchOptions& o,
+                                        const std::vector<uint8_t>* from_usable,
+                                        const std::vector<uint8_t>* to_usable) {
   CheckOptions(o, "MatchFeatures");
+  if ((from_usable && from_usable->size() != from.features.size()) ||
+      (to_usable && to_usable->size() != to.features.size())) {
+    throw std::invalid_argument("MatchFeatures: one usable flag per feature expected");
+  }
   std::vector<FeatureMatch> matches;
   for (int i = 0; i < int(from.features.size()); ++i) {
-    if (!from.features[i].HasStereo()) continue;
-    const int j = BestMatch(from, i, to, o);
-    if (j >= 0 && BestMatch(to, j, from, o) == i) matches.push_back({i, j});
+    if (!from.features[i].HasStereo() || (from_usable && !(*from_usable)[i])) continue;
+    const int j = BestMatch(from, i, to, o, to_usable);
+    if (j >= 0 && BestMatch(to, j, from, o, from_usable) == i) matches.push_back({i, j});
   }
+  return matches;
+}
+
+std::vector<FeatureMatch> MatchFeaturesGuided(const StereoFrame& from, const StereoFrame& to,
+                                              const StereoRig& rig, const Pose3& to_from_from,
+                                              const ProjectionMatchOptions& guided,
+                                              const DescriptorMatchOptions& options) {
+  CheckOptions(options, "MatchFeatures");
+  std::vector<ProjectedPoint> projected;
+  std::vector<int> projected_feature;
+  for (int i = 0; i < int(from.features.size()); ++i) {
+    const FrameFeature& f = from.features[i];
+    if (!f.HasStereo()) continue;
+    const Vec3 moved = to_from_from * f.point_cam;
+    if (!(moved.z() > 0)) continue;
+    const Vec2 pixel = rig.left.Project(moved);
+    projected.push_back({pixel, pixel.x() - rig.Disparity(moved.z()), f.descriptor});
+    projected_feature.push_back(i);
+  }
+  std::vector<uint8_t> to_stereo(to.features.size());
+  for (size_t j = 0; j < to.features.size(); ++j) to_stereo[j] = to.features[j].HasStereo();
+  const std::vector<int> found = MatchByProjection(to, projected, guided, &to_stereo);
+  std::vector<uint8_t> from_left(from.features.size(), 1), to_left = to_stereo;
+  std::vector<FeatureMatch> matches;
+  for (size_t p = 0; p < projected.size(); ++p) {
+    if (found[p] < 0) continue;
+    matches.push_back({projected_feature[p], found[p]});
+    from_left[projected_feature[p]] = 0, to_left[found[p]] = 0;
+  }
+  for (const FeatureMatch& m : MatchFeatures(from, to, options, &from_left, &to_left)) {
+    matches.push_back(m);
+  }
+  std::sort(matches.begin(), matches.end(),
+            [](const FeatureMatch& a, const FeatureMatch& b) { return a.from < b.from; });
   return matches;
 }
 

@@ -110,3 +110,69 @@ TEST(MatchFeatures, InvalidOptionsThrow) {
 
 }  // namespace
 }  // namespace mmvo
+
+namespace mmvo {
+namespace {
+
+// A stereo feature at pixel (u, v) with its point at depth z seen by `rig`'s left camera.
+FrameFeature PointFeature(const StereoRig& rig, double u, double v, double z, int bits) {
+  FrameFeature f;
+  f.pixel = Vec2(u, v);
+  f.point_cam = rig.left.Unproject(f.pixel, z);
+  f.u_right = u - rig.Disparity(z);
+  f.sigma_z_m = 0.01;
+  f.descriptor = Bits(bits);
+  return f;
+}
+
+TEST(MatchFeaturesGuided, FindsWhatThePredictionMovedBeyondTheFlowGate) {
+  // A turn moves the features more than the 60 px flow gate; the prediction puts them where
+  // they are.
+  StereoRig rig;
+  const Pose3 turn =
+      MakePose(Eigen::AngleAxisd(0.2, Vec3::UnitY()).toRotationMatrix(), Vec3::Zero());
+  StereoFrame from, to;
+  from.features = {PointFeature(rig, 200, 150, 4, 0), PointFeature(rig, 400, 250, 5, 100)};
+  for (const FrameFeature& f : from.features) {
+    const Vec3 moved = turn * f.point_cam;
+    const Vec2 pixel = rig.left.Project(moved);
+    to.features.push_back(PointFeature(rig, pixel.x(), pixel.y(), moved.z(), 0));
+    to.features.back().descriptor = f.descriptor;
+  }
+  ASSERT_GT((to.features[0].pixel - from.features[0].pixel).norm(), 60);
+  to.grid = FeatureGrid(to.features, rig.left.width, rig.left.height, 16);
+  EXPECT_TRUE(MatchFeatures(from, to, {}).empty()) << "beyond the flow gate";
+  const std::vector<FeatureMatch> m = MatchFeaturesGuided(from, to, rig, turn, {}, {});
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].from, 0);
+  EXPECT_EQ(m[0].to, 0);
+  EXPECT_EQ(m[1].from, 1);
+  EXPECT_EQ(m[1].to, 1);
+}
+
+TEST(MatchFeaturesGuided, AFeatureThePredictionMissesIsMatchedWithinTheFlowGate) {
+  // No motion predicted, but the second feature moved 30 px (a mover): found by the flow gate.
+  StereoRig rig;
+  StereoFrame from, to;
+  from.features = {PointFeature(rig, 200, 150, 4, 0), PointFeature(rig, 400, 250, 5, 100)};
+  to.features = {PointFeature(rig, 200, 150, 4, 0), PointFeature(rig, 430, 250, 5, 100)};
+  to.grid = FeatureGrid(to.features, rig.left.width, rig.left.height, 16);
+  const std::vector<FeatureMatch> m = MatchFeaturesGuided(from, to, rig, Pose3::Identity(), {}, {});
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[1].from, 1);
+  EXPECT_EQ(m[1].to, 1);
+}
+
+TEST(MatchFeatures, MasksLeaveFeaturesOut) {
+  const StereoFrame a = Frame({Feature(100, 100, 0), Feature(200, 100, 100)});
+  const StereoFrame b = Frame({Feature(101, 100, 0), Feature(201, 100, 100)});
+  const std::vector<uint8_t> first_only = {1, 0};
+  const auto m = MatchFeatures(a, b, {}, &first_only, nullptr);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].from, 0);
+  const std::vector<uint8_t> wrong_size = {1};
+  EXPECT_THROW(MatchFeatures(a, b, {}, nullptr, &wrong_size), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mmvo

@@ -15,7 +15,8 @@ constexpr int kStatic = 0;
 void CheckSizes(const KeyframePoints& p) {
   const size_t n = p.correspondences.size();
   if (p.cluster.size() != n || p.voted.size() != n ||
-      p.cluster_label.size() != p.cluster_motion.size()) {
+      p.cluster_label.size() != p.cluster_motion.size() ||
+      (!p.voted_verified.empty() && p.voted_verified.size() != n)) {
     throw std::invalid_argument("ResolveLabels: inputs of inconsistent sizes");
   }
   for (int c : p.cluster) {
@@ -65,6 +66,7 @@ std::string LabelEvidenceOptions::Check() const {
   if (!(penalty_per_parameter >= 0)) return "penalty_per_parameter must be >= 0";
   if (min_points < 3) return "min_points must be >= 3";
   if (!(keep_margin_chi2 >= 0)) return "keep_margin_chi2 must be >= 0";
+  if (keep_still_movers != 0 && keep_still_movers != 1) return "keep_still_movers must be 0 or 1";
   return "";
 }
 
@@ -77,6 +79,10 @@ ResolvedLabels ResolveLabels(const KeyframePoints& p, const LabelEvidenceOptions
     if (apart) out.distinct[label] = true;
   }
   out.labels.assign(p.correspondences.size(), -1);
+  out.verified.assign(p.correspondences.size(), 1);
+  const auto history_verified = [&](size_t i) -> uint8_t {
+    return p.voted_verified.empty() || p.voted_verified[i];
+  };
   // The labels with a history here (a cluster label no point voted for is new) and the static
   // cluster's motion.
   const std::set<int> voted_labels(p.voted.begin(), p.voted.end());
@@ -103,10 +109,12 @@ ResolvedLabels ResolveLabels(const KeyframePoints& p, const LabelEvidenceOptions
     if (voted <= kStatic || cluster_label == voted) {
       // No history, or a static one: the motion this key frame shows decides.
       label = cluster_label >= 0 ? cluster_label : voted;
+      if (cluster_label < 0) out.verified[i] = history_verified(i);
       continue;
     }
     if (cluster_label < 0) {  // an outlier of the segmentation keeps its history
       label = voted;
+      out.verified[i] = history_verified(i);
       continue;
     }
     // A mover's point inside another label's cluster keeps the mover's label only while the
@@ -116,7 +124,11 @@ ResolvedLabels ResolveLabels(const KeyframePoints& p, const LabelEvidenceOptions
     const auto motion = out.motions.find(voted);
     const auto distinct = out.distinct.find(voted);
     if (motion == out.motions.end() || !distinct->second) {
-      label = cluster_label;
+      // Not distinct: a label spread onto the ground goes back to the cluster; a confirmed mover
+      // that moves as the cluster does (it stopped) keeps its points.
+      const bool still = o.keep_still_movers && p.still_keeps.count(voted) &&
+                         motion != out.motions.end() && history_verified(i);
+      label = still ? voted : cluster_label;
       continue;
     }
     const Correspondence& c = p.correspondences[i];

@@ -9,7 +9,9 @@
 // they do is a likelihood-ratio (BIC) test per label, which also confirms young labels.
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,6 +31,10 @@ struct LabelEvidenceOptions {
   double keep_margin_chi2 = 4;       // a point keeps a distinct mover's label while it fits the
                                      // mover's motion at most this much worse than its
                                      // cluster's [chi-square]
+  int keep_still_movers = 1;         // 1: the points of a mover in `still_keeps` keep its label
+                                     // while the mover moves with their cluster (a box that
+                                     // stops is still a body of its own); 0: the cluster
+                                     // decides, as for a label spread onto the ground
   std::string Check() const;         // empty when valid
 };
 
@@ -39,20 +45,33 @@ struct LabelEvidenceOptions {
 // history (static or a mover) in the cluster of another known mover takes that mover's label
 // only if the cluster's motion fits it keep_margin_chi2 better than its own label's motion (the
 // static cluster's, or its mover's own): a cluster may mix bodies the segmentation could not
-// split. An outlier of the segmentation keeps its history.
+// split. An outlier of the segmentation keeps its history, and so does a point of a confirmed
+// mover (`still_keeps`) that is not distinct now and whose label its motion backed before
+// (`voted_verified`): it stands still, or moves as its cluster. A label its neighbours gave it
+// (kNN) is not kept so: a mover's label spread onto the ground would outlast its error.
 struct KeyframePoints {
   std::span<const Correspondence> correspondences;
   std::vector<int> cluster;           // per correspondence: its cluster, or -1 (outlier)
   std::vector<int> cluster_label;     // per cluster: the label it continues or starts, or -1
   std::vector<Pose3> cluster_motion;  // per cluster: its motion (to = motion * from)
   std::vector<int> voted;  // per correspondence: the label its window vote continues, or -1
+  // Per correspondence: whether that label is backed by the point's motion (see
+  // ResolvedLabels::verified); empty: all are.
+  std::vector<uint8_t> voted_verified;
   // Mover labels known to move apart from the ground by other evidence (a longer baseline):
   // those marked true count as distinct whatever this key-frame pair shows.
   std::map<int, bool> distinct_elsewhere;
+  // Mover labels whose points keep them while they move as their cluster does (confirmed
+  // movers: a later key frame saw them move apart), when keep_still_movers is set.
+  std::set<int> still_keeps;
 };
 
 struct ResolvedLabels {
   std::vector<int> labels;  // per correspondence: its label, or -1
+  // Per correspondence: 1 when its motion backs the label (it is its cluster's, or fits its
+  // mover's distinct motion), the history's flag when it only kept its history (an outlier of
+  // the segmentation, a point of a mover standing still).
+  std::vector<uint8_t> verified;
   // Per mover label with at least min_points voted points: their own motion, and whether it
   // explains them better than their clusters' motions by more than the penalty.
   std::map<int, Pose3> motions;

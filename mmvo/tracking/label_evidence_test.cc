@@ -66,6 +66,25 @@ TEST(ResolveLabels, AMoverLabelThatMovesLikeItsClusterReturnsToIt) {
   EXPECT_FALSE(r.distinct.at(3)) << "the same motion as the ground's";
 }
 
+// A confirmed mover that stands still keeps the points its motion gave it; the points its
+// neighbours gave it (kNN, not verified) return to the cluster.
+TEST(ResolveLabels, AConfirmedMoverStandingStillKeepsItsVerifiedPoints) {
+  Scene s = OneCluster(Shift(0, -0.1), Shift(0, -0.1), 2);
+  s.points.still_keeps = {3};
+  s.points.voted_verified.assign(230, 1);
+  for (int i = 220; i < 230; ++i) s.points.voted_verified[i] = 0;
+  const ResolvedLabels r = ResolveLabels(s.points, {});
+  EXPECT_FALSE(r.distinct.at(3)) << "the same motion as the ground's";
+  for (int i = 200; i < 220; ++i) EXPECT_EQ(r.labels[i], 3) << i;
+  for (int i = 220; i < 230; ++i) EXPECT_EQ(r.labels[i], 0) << i;
+  for (int i = 0; i < 220; ++i) EXPECT_EQ(r.verified[i], 1) << i;
+  LabelEvidenceOptions off;
+  off.keep_still_movers = 0;
+  for (int i = 200; i < 220; ++i) EXPECT_EQ(ResolveLabels(s.points, off).labels[i], 0) << i;
+  s.points.voted_verified.resize(10);
+  EXPECT_THROW(ResolveLabels(s.points, {}), std::invalid_argument) << "one flag per point";
+}
+
 TEST(ResolveLabels, AnOutlierOfTheSegmentationKeepsItsHistory) {
   Scene s = OneCluster(Shift(0, -0.1), Shift(0, -0.1), 6);
   s.points.cluster[210] = -1;

@@ -61,6 +61,8 @@ std::string LabelTrackerOptions::Check() const {
     return "keyframe_min_interval must be in [1, keyframe_interval]";
   }
   if (std::string e = match.Check(); !e.empty()) return "match: " + e;
+  if (std::string e = guided_match.Check(); !e.empty()) return "guided_match: " + e;
+  if (guided_matching != 0 && guided_matching != 1) return "guided_matching must be 0 or 1";
   if (!(flow_px_per_frame > 0 && max_flow_px >= flow_px_per_frame)) {
     return "flow_px_per_frame must be > 0 and max_flow_px >= flow_px_per_frame";
   }
@@ -100,12 +102,12 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
     }
     registry_.ObserveFrame(frame.index, labels, keyframes_);
     Publish(labels, &out);
-    Remember(frame, labels);
+    Remember(frame, labels, std::vector<uint8_t>(labels.size(), 1));
     return out;
   }
   auto start = Clock::now();
   const std::vector<FeatureMatch> matches =
-      MatchFeatures(history_.front().frame, frame, MatchOptions(history_.front().frame, frame));
+      Match(history_.front().frame, frame, prediction ? &prediction : nullptr);
   out.timings.match_ms = MsSince(start);
   out.matched_last_keyframe = int(matches.size());
   ++frames_since_keyframe_;
@@ -176,14 +178,28 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   KeyframePoints points{
       correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}};
   points.voted.reserve(matches.size());
-  for (const FeatureMatch& m : matches) points.voted.push_back(labels[m.to]);
+  const Keyframe& newest = history_.front();
+  for (const FeatureMatch& m : matches) {
+    points.voted.push_back(labels[m.to]);
+    points.voted_verified.push_back(newest.labels[m.from] == labels[m.to] &&
+                                    newest.verified[m.from]);
+  }
   LongBaseline baseline = MakeLongBaseline(frame, ScanKeyframe(frame), window_matches, labels,
                                            prediction, &out->timings.match_ms);
   points.distinct_elsewhere = MoversApart(&baseline, labels);
+  for (const auto& [label, stats] : registry_.stats()) {
+    if (label > LabelRegistry::kStatic && stats.confirmed && registry_.IsLive(label)) {
+      points.still_keeps.insert(label);
+    }
+  }
   const ResolvedLabels resolved = ResolveLabels(points, options_.evidence);
-  for (size_t i = 0; i < matches.size(); ++i) labels[matches[i].to] = resolved.labels[i];
+  std::vector<uint8_t> verified(frame.features.size(), 0);
+  for (size_t i = 0; i < matches.size(); ++i) {
+    labels[matches[i].to] = resolved.labels[i];
+    verified[matches[i].to] = resolved.verified[i];
+  }
   ConfirmOrReject(matches, points, resolved, &labels);
-  ScanStatic(frame, baseline, window_matches, &labels);
+  ScanStatic(frame, baseline, window_matches, &labels, &verified);
   LabelNewPoints(frame, &labels);
   out->timings.vote_ms += MsSince(start);
 
@@ -193,7 +209,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   registry_.RetireUnseen(keyframes_);
   RememberAppearance(frame, labels);
   Publish(labels, out);
-  Remember(frame, labels);
+  Remember(frame, labels, std::move(verified));
   prediction_ = nullptr;
 }
 
@@ -245,6 +261,16 @@ DescriptorMatchOptions LabelTracker::MatchOptions(const StereoFrame& from,
   return o;
 }
 
+std::vector<FeatureMatch> LabelTracker::Match(const StereoFrame& from, const StereoFrame& to,
+                                              const StaticPrediction* prediction) const {
+  const DescriptorMatchOptions unguided = MatchOptions(from, to);
+  const std::optional<Pose3> motion = prediction && *prediction && options_.guided_matching
+                                          ? (*prediction)(from.index)
+                                          : std::nullopt;
+  if (!motion) return MatchFeatures(from, to, unguided);
+  return MatchFeaturesGuided(from, to, rig_, *motion, options_.guided_match, unguided);
+}
+
 const LabelTracker::Keyframe* LabelTracker::ScanKeyframe(const StereoFrame& frame) const {
   if (options_.scan_baseline_frames == 0 || history_.empty()) return nullptr;
   for (const Keyframe& k : history_) {
@@ -268,8 +294,7 @@ std::vector<PassedLabels> LabelTracker::PassedByWindow(
     }
     // Older key frames are farther in time: the features may have moved farther.
     const auto start = Clock::now();
-    const std::vector<FeatureMatch> matches =
-        MatchFeatures(keyframe.frame, frame, MatchOptions(keyframe.frame, frame));
+    const std::vector<FeatureMatch> matches = Match(keyframe.frame, frame, prediction_);
     *match_ms += MsSince(start);
     passed.push_back(PassLabels(matches, keyframe.labels, frame.features.size()));
     window_matches->push_back(std::move(matches));
@@ -290,7 +315,7 @@ LabelTracker::LongBaseline LabelTracker::MakeLongBaseline(
   }
   if (matches.empty()) {
     const auto start = Clock::now();
-    matches = MatchFeatures(old, frame, MatchOptions(old, frame));
+    matches = Match(old, frame, prediction ? &prediction : nullptr);
     *match_ms += MsSince(start);
   }
   std::vector<int> static_points;
@@ -335,7 +360,7 @@ std::map<int, bool> LabelTracker::MoversApart(LongBaseline* baseline,
 
 void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
                               const std::vector<std::vector<FeatureMatch>>& window_matches,
-                              std::vector<int>* labels) {
+                              std::vector<int>* labels, std::vector<uint8_t>* verified) {
   if (!b.valid) return;
   std::vector<int> candidates;
   for (size_t i = 0; i < b.matches.size(); ++i) {
@@ -344,8 +369,28 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
   std::vector<int> taken(labels->begin(), labels->end());
   std::sort(taken.begin(), taken.end());
   taken.erase(std::unique(taken.begin(), taken.end()), taken.end());
-  for (const ScannedMover& mover :
-       ScanForMovers(b.correspondences, candidates, b.static_motion, options_.scan)) {
+  const std::vector<ScannedMover> scanned =
+      ScanForMovers(b.correspondences, candidates, b.static_motion, options_.scan);
+  // Features of this key frame that join `label`; the window's key frames learn it too (the
+  // scan saw them move over the whole baseline).
+  const auto join = [&](const std::vector<int>& members, int label) {
+    std::vector<int> in_frame(labels->size(), 0);
+    for (int i : members) {
+      const int f = b.matches[i].to;
+      (*labels)[f] = label, (*verified)[f] = 1, in_frame[f] = 1;
+    }
+    for (size_t j = 0; j < window_matches.size(); ++j) {
+      for (const FeatureMatch& m : window_matches[j]) {
+        int& old = history_[j].labels[m.from];
+        if (in_frame[m.to] && old == LabelRegistry::kStatic) {
+          old = label;
+          history_[j].verified[m.from] = 1;
+        }
+      }
+    }
+  };
+  std::map<int, Pose3> motions = b.mover_motions;  // per mover label over the baseline
+  for (const ScannedMover& mover : scanned) {
     std::vector<int> features;
     for (int i : mover.members) features.push_back(b.matches[i].to);
     int label = -1;
@@ -356,15 +401,24 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
         break;
       }
     }
-    if (label < 0) label = NewOrRecognised(frame, features, taken), taken.push_back(label);
-    std::vector<int> in_frame(labels->size(), 0);
-    for (int f : features) (*labels)[f] = label, in_frame[f] = 1;
-    for (size_t j = 0; j < window_matches.size(); ++j) {
-      for (const FeatureMatch& m : window_matches[j]) {
-        int& old = history_[j].labels[m.from];
-        if (in_frame[m.to] && old == LabelRegistry::kStatic) old = label;
-      }
+    if (label < 0) {
+      label = NewOrRecognised(frame, features, taken), taken.push_back(label);
+      motions.emplace(label, mover.motion);
     }
+    join(mover.members, label);
+  }
+  // Each mover then takes the static points next to it that move with it.
+  for (const auto& [label, motion] : motions) {
+    // A candidate not confirmed yet does not grow: it may be no motion.
+    if (!registry_.IsLive(label) || registry_.IsCandidate(label)) continue;
+    std::vector<int> own, still_static;
+    for (size_t i = 0; i < b.matches.size(); ++i) {
+      const int l = (*labels)[b.matches[i].to];
+      if (l == label) own.push_back(int(i));
+      if (l == LabelRegistry::kStatic) still_static.push_back(int(i));
+    }
+    join(GrowMover(b.correspondences, own, still_static, motion, b.static_motion, options_.scan),
+         label);
   }
 }
 
@@ -476,8 +530,12 @@ void LabelTracker::FollowEgoMotion(const std::vector<double>& ego,
   }
   if (best < 0 || ego[best] > options_.same_motion_chi2) return;
   // The robot's prediction follows whatever its map holds: it may move the static label only to
-  // a cluster at least as wide as the holder, never onto an object-sized one.
-  if (holder >= 0 && extents[best] < std::min(extents[holder], options_.object_extent_m)) return;
+  // a cluster at least as wide as the holder, never onto an object-sized one, unless the holder
+  // moves otherwise than the robot predicts (the static world cannot).
+  if (holder >= 0 && extents[best] < std::min(extents[holder], options_.object_extent_m) &&
+      ego[holder] <= options_.same_motion_chi2) {
+    return;
+  }
   if (holder >= 0 && ego[holder] <= options_.ego_ratio * ego[best]) {
     // The holder follows the robot. A would-be new motion that does too is the static world
     // split by the segmentation.
@@ -506,8 +564,7 @@ void LabelTracker::FollowEgoMotion(const std::vector<double>& ego,
   }
 }
 
-int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
-                                  const std::vector<int>& taken) {
+std::map<int, Appearance> LabelTracker::LostMovers(const std::vector<int>& taken) const {
   std::map<int, Appearance> lost;
   for (const auto& [label, look] : appearance_) {
     const bool held =
@@ -518,6 +575,12 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
       lost.emplace(label, look);
     }
   }
+  return lost;
+}
+
+int LabelTracker::Recognise(const StereoFrame& frame, const std::vector<int>& features,
+                            const std::vector<int>& taken) const {
+  const std::map<int, Appearance> lost = LostMovers(taken);
   std::vector<Descriptor> descriptors;
   for (int f : features) descriptors.push_back(frame.features[f].descriptor);
   int recognised = Reidentify(descriptors, lost, options_.reid);
@@ -539,6 +602,12 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
       recognised = ReidentifyByPosition(Centroid(points), sightings, options_.reid);
     }
   }
+  return recognised;
+}
+
+int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
+                                  const std::vector<int>& taken) {
+  const int recognised = Recognise(frame, features, taken);
   if (recognised < 0) return registry_.Create(keyframes_ + 1);
   if (!registry_.IsLive(recognised)) registry_.Revive(recognised);
   return recognised;
@@ -598,10 +667,11 @@ void LabelTracker::LabelNewPoints(const StereoFrame& frame, std::vector<int>* la
   for (size_t q = 0; q < flat_queries.size(); ++q) (*labels)[flat_features[q]] = flat[q];
 }
 
-void LabelTracker::Remember(const StereoFrame& frame, const std::vector<int>& labels) {
+void LabelTracker::Remember(const StereoFrame& frame, const std::vector<int>& labels,
+                            std::vector<uint8_t> verified) {
   // The key frames kept: the vote's window, and the newest one old enough for the scan's
   // baseline at the next key frame with those since.
-  history_.push_front({frame, labels});
+  history_.push_front({frame, labels, std::move(verified)});
   while (history_.size() > options_.vote.weights.size() &&
          frame.index - history_[history_.size() - 2].frame.index >= options_.scan_baseline_frames) {
     history_.pop_back();

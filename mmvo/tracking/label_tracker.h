@@ -37,11 +37,18 @@ struct LabelTrackerOptions {
                                    // paper's 500 counts libviso2 matches, ours are stricter)
   DescriptorMatchOptions match;    // descriptor matches to the key frames; its max_flow_px is
                                    // replaced by flow_px_per_frame times the frame gap
-  double flow_px_per_frame = 12;   // how far a feature may move per frame: a tight gate for
-                                   // near frames keeps the ratio test from failing on far
-                                   // look-alikes [px per frame]
-  double max_flow_px = 120;        // the gate never exceeds this (old window key frames) [px]
-  double pixel_sigma = 0.5;        // feature position noise of the correspondences [px]
+  int guided_matching = 0;         // 1: where the robot's prediction is known, features are first
+                                   // looked for where the static world's motion puts them
+                                   // (MatchFeaturesGuided), then as `match` says; 0: `match` only
+                                   // (more matches in a turn, but on the paper sequences more ID
+                                   // switches: docs/notes/2026-12-tracking-tuning.md)
+  ProjectionMatchOptions guided_match{8, 50, 0.8};  // the window around the prediction [px],
+                                                    // descriptor distance [bits], ratio
+  double flow_px_per_frame = 12;  // how far a feature may move per frame: a tight gate for
+                                  // near frames keeps the ratio test from failing on far
+                                  // look-alikes [px per frame]
+  double max_flow_px = 120;       // the gate never exceeds this (old window key frames) [px]
+  double pixel_sigma = 0.5;       // feature position noise of the correspondences [px]
   PermutationSegmenterOptions segmentation;
   double ego_ratio = 4;             // the static label moves to the cluster that the robot's
                                     // predicted motion explains this many times better (median
@@ -109,9 +116,15 @@ class LabelTracker {
   struct Keyframe {
     StereoFrame frame;
     std::vector<int> labels;  // the tracker's own, candidates included
+    // Per feature: its label is backed by its motion (a cluster, the fit to its mover, the
+    // scan), not only by its neighbours (kNN) or by a mover standing still since.
+    std::vector<uint8_t> verified;
   };
   // The key frame of the long baseline for `frame`, or null (see scan_baseline_frames).
   const Keyframe* ScanKeyframe(const StereoFrame& frame) const;
+  // Matches between two frames, guided by the robot's prediction when there is one.
+  std::vector<FeatureMatch> Match(const StereoFrame& from, const StereoFrame& to,
+                                  const StaticPrediction* prediction) const;
   // The match options between two frames: the flow gate grows with their gap.
   DescriptorMatchOptions MatchOptions(const StereoFrame& from, const StereoFrame& to) const;
   void LabelKeyframe(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
@@ -140,7 +153,7 @@ class LabelTracker {
   // scan saw them move over the whole baseline).
   void ScanStatic(const StereoFrame& frame, const LongBaseline& baseline,
                   const std::vector<std::vector<FeatureMatch>>& window_matches,
-                  std::vector<int>* labels);
+                  std::vector<int>* labels, std::vector<uint8_t>* verified);
   // The labels the clusters take (-1: none), new labels created.
   std::vector<int> ClusterLabels(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
                                  const std::vector<Correspondence>& correspondences,
@@ -150,6 +163,11 @@ class LabelTracker {
   // Candidates of earlier key frames: confirmed, or rejected with their points given back.
   void ConfirmOrReject(const std::vector<FeatureMatch>& matches, const KeyframePoints& points,
                        const ResolvedLabels& resolved, std::vector<int>* labels);
+  // The confirmed movers lost lately (not in `taken`, not in view) with their looks.
+  std::map<int, Appearance> LostMovers(const std::vector<int>& taken) const;
+  // The lost mover `features` look like or are placed like, or -1.
+  int Recognise(const StereoFrame& frame, const std::vector<int>& features,
+                const std::vector<int>& taken) const;
   // The labels shown (candidates hidden as -1) and the features the robot's odometry may use.
   void Publish(const std::vector<int>& labels, FrameLabels* out) const;
   void LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const;
@@ -165,7 +183,8 @@ class LabelTracker {
   int NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
                       const std::vector<int>& taken);
   void RememberAppearance(const StereoFrame& frame, const std::vector<int>& labels);
-  void Remember(const StereoFrame& frame, const std::vector<int>& labels);
+  void Remember(const StereoFrame& frame, const std::vector<int>& labels,
+                std::vector<uint8_t> verified);
 
   StereoRig rig_;
   LabelTrackerOptions options_;

@@ -67,6 +67,9 @@ std::string MotionScanOptions::Check() const {
   if (!(penalty_per_parameter >= 0 && min_gain_chi2 >= 0)) {
     return "penalty_per_parameter and min_gain_chi2 must be >= 0";
   }
+  if (grow_rounds < 0 || !(grow_margin_chi2 >= 0)) {
+    return "grow_rounds and grow_margin_chi2 must be >= 0";
+  }
   return "";
 }
 
@@ -153,6 +156,41 @@ std::vector<ScannedMover> ScanForMovers(std::span<const Correspondence> c,
     return a.members.size() > b.members.size();
   });
   return movers;
+}
+
+std::vector<int> GrowMover(std::span<const Correspondence> c, std::span<const int> mover_points,
+                           std::span<const int> candidates, const Pose3& mover_motion,
+                           const Pose3& static_motion, const MotionScanOptions& o) {
+  CheckOptions(o, "motion scan options");
+  std::vector<int> fitting;  // candidates the mover's motion explains clearly better
+  for (int i : candidates) {
+    if (i < 0 || i >= int(c.size())) throw std::invalid_argument("GrowMover: bad index");
+    const double own = NormalisedResidual2(c[i], mover_motion);
+    if (own <= o.inlier_chi2 &&
+        NormalisedResidual2(c[i], static_motion) - own >= o.grow_margin_chi2) {
+      fitting.push_back(i);
+    }
+  }
+  std::vector<int> grown, frontier(mover_points.begin(), mover_points.end());
+  std::vector<char> joined(fitting.size(), 0);
+  for (int round = 0; round < o.grow_rounds && !frontier.empty(); ++round) {
+    std::vector<int> next;
+    for (size_t k = 0; k < fitting.size(); ++k) {
+      if (joined[k]) continue;
+      const Vec3& at = c[fitting[k]].to;
+      const double radius = o.neighbour_radius_m + o.neighbour_radius_per_m * at.norm();
+      for (int m : frontier) {
+        if ((c[m].to - at).squaredNorm() <= radius * radius) {
+          joined[k] = 1, next.push_back(fitting[k]);
+          break;
+        }
+      }
+    }
+    grown.insert(grown.end(), next.begin(), next.end());
+    frontier = std::move(next);
+  }
+  std::sort(grown.begin(), grown.end());
+  return grown;
 }
 
 bool FitStaticMotion(std::span<const Correspondence> c, std::span<const int> static_points,

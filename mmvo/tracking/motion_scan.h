@@ -37,6 +37,10 @@ struct MotionScanOptions {
                                      // x 6 x ln(points) (2: twice BIC's margin) [chi-square]
   double min_gain_chi2 = 40;         // and by at least this: stereo biases shared by nearby points
                                      // are not a motion [chi-square]
+  int grow_rounds = 3;               // rounds of GrowMover (0: movers do not grow)
+  double grow_margin_chi2 = 9;       // a static point next to a mover joins it when the mover's
+                                     // motion fits it by this much better than the static one
+                                     // [chi-square]
   std::string Check() const;         // empty when valid
 };
 
@@ -52,6 +56,18 @@ struct ScannedMover {
 bool MovesApart(std::span<const Correspondence> correspondences, std::span<const int> members,
                 const Pose3& static_motion, const MotionScanOptions& options, Pose3* own_motion,
                 double* gain_chi2 = nullptr);
+
+// The points of `candidates` (normally the static ones) that join a mover: within the scan's
+// neighbourhood radius of one of its points (`mover_points`, or of a point that joined in an
+// earlier round; grow_rounds rounds), within inlier_chi2 of its motion and fitting that motion
+// by grow_margin_chi2 better than the static motion. A mover found by a few of its points
+// takes the rest of its body this way: over the long baseline each of them shows the motion on
+// its own, though its neighbourhood, mixed with the ground's points, fails the shift test.
+// Ascending indices.
+std::vector<int> GrowMover(std::span<const Correspondence> correspondences,
+                           std::span<const int> mover_points, std::span<const int> candidates,
+                           const Pose3& mover_motion, const Pose3& static_motion,
+                           const MotionScanOptions& options);
 
 // The groups of `candidates` (indices into `correspondences`, normally the points labelled
 // static) that move apart from `static_motion`, largest first. Throws std::invalid_argument for

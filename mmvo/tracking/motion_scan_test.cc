@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 
@@ -100,6 +101,30 @@ TEST(MotionScan, FitStaticMotionIgnoresAMover) {
   ASSERT_TRUE(FitStaticMotion(c, All(c.size()), 16.27, &motion));
   EXPECT_LT((motion.translation() - Robot().translation()).norm(), 0.003);
   EXPECT_FALSE(FitStaticMotion(c, std::vector<int>{0, 1}, 16.27, &motion));
+}
+
+TEST(MotionScan, AMoverGrowsOverTheStaticPointsThatMoveWithIt) {
+  // The box moves 5 cm (25 residual^2 per point under the static motion); its first 5 points
+  // are known, the other 35 are labelled static. Background points do not fit its motion.
+  const std::vector<Correspondence> c = Scene(Vec3(0, 0, 0.05), 3);
+  const Pose3 box = MakePose(Mat3::Identity(), Vec3(0, 0, 0.05)) * Robot();
+  const std::vector<int> known = {600, 601, 602, 603, 604};
+  std::vector<int> rest;
+  for (int i = 0; i < int(c.size()); ++i) {
+    if (i > 604 || i < 600) rest.push_back(i);
+  }
+  const std::vector<int> grown = GrowMover(c, known, rest, box, Robot(), {});
+  EXPECT_GE(grown.size(), 30u) << "most of the box's other 35 points";
+  for (int i : grown) EXPECT_GE(i, 605) << "a background point joined";
+  EXPECT_TRUE(std::is_sorted(grown.begin(), grown.end()));
+  MotionScanOptions none;
+  none.grow_rounds = 0;
+  EXPECT_TRUE(GrowMover(c, known, rest, box, Robot(), none).empty());
+  // A mover far from the box's points takes none of them, though they fit its motion.
+  const std::vector<int> far = {0};
+  MotionScanOptions near;
+  near.neighbour_radius_m = 0.01, near.neighbour_radius_per_m = 0;
+  EXPECT_TRUE(GrowMover(c, far, rest, box, Robot(), near).empty());
 }
 
 TEST(MotionScan, RejectsBadInput) {
