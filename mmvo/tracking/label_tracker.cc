@@ -564,7 +564,8 @@ void LabelTracker::FollowEgoMotion(const std::vector<double>& ego,
   }
 }
 
-std::map<int, Appearance> LabelTracker::LostMovers(const std::vector<int>& taken) const {
+int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
+                                  const std::vector<int>& taken) {
   std::map<int, Appearance> lost;
   for (const auto& [label, look] : appearance_) {
     const bool held =
@@ -575,12 +576,6 @@ std::map<int, Appearance> LabelTracker::LostMovers(const std::vector<int>& taken
       lost.emplace(label, look);
     }
   }
-  return lost;
-}
-
-int LabelTracker::Recognise(const StereoFrame& frame, const std::vector<int>& features,
-                            const std::vector<int>& taken) const {
-  const std::map<int, Appearance> lost = LostMovers(taken);
   std::vector<Descriptor> descriptors;
   for (int f : features) descriptors.push_back(frame.features[f].descriptor);
   int recognised = Reidentify(descriptors, lost, options_.reid);
@@ -602,12 +597,6 @@ int LabelTracker::Recognise(const StereoFrame& frame, const std::vector<int>& fe
       recognised = ReidentifyByPosition(Centroid(points), sightings, options_.reid);
     }
   }
-  return recognised;
-}
-
-int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
-                                  const std::vector<int>& taken) {
-  const int recognised = Recognise(frame, features, taken);
   if (recognised < 0) return registry_.Create(keyframes_ + 1);
   if (!registry_.IsLive(recognised)) registry_.Revive(recognised);
   return recognised;

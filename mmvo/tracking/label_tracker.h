@@ -117,7 +117,7 @@ class LabelTracker {
     StereoFrame frame;
     std::vector<int> labels;  // the tracker's own, candidates included
     // Per feature: its label is backed by its motion (a cluster, the fit to its mover, the
-    // scan), not only by its neighbours (kNN) or by a mover standing still since.
+    // scan, carried while the point keeps its history), not only by its neighbours (kNN).
     std::vector<uint8_t> verified;
   };
   // The key frame of the long baseline for `frame`, or null (see scan_baseline_frames).
@@ -163,11 +163,6 @@ class LabelTracker {
   // Candidates of earlier key frames: confirmed, or rejected with their points given back.
   void ConfirmOrReject(const std::vector<FeatureMatch>& matches, const KeyframePoints& points,
                        const ResolvedLabels& resolved, std::vector<int>* labels);
-  // The confirmed movers lost lately (not in `taken`, not in view) with their looks.
-  std::map<int, Appearance> LostMovers(const std::vector<int>& taken) const;
-  // The lost mover `features` look like or are placed like, or -1.
-  int Recognise(const StereoFrame& frame, const std::vector<int>& features,
-                const std::vector<int>& taken) const;
   // The labels shown (candidates hidden as -1) and the features the robot's odometry may use.
   void Publish(const std::vector<int>& labels, FrameLabels* out) const;
   void LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const;
