@@ -106,6 +106,7 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"tracking.reid.look_spacing_keyframes", &t.reid.look_spacing_keyframes},
       {"tracking.reid.max_looks", &t.reid.max_looks},
       {"tracking.reid.max_position_gap_m", &t.reid.max_position_gap_m},
+      {"tracking.reid.max_mover_speed_mps", &t.reid.max_mover_speed_mps},
       {"tracking.scan_baseline_frames", &t.scan_baseline_frames},
       {"tracking.scan_min_frames", &t.scan_min_frames},
       {"tracking.scan.neighbour_radius_m", &t.scan.neighbour_radius_m},

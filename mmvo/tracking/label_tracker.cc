@@ -176,7 +176,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
     }
   }
   KeyframePoints points{
-      correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}};
+      correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}, {}, {}};
   points.voted.reserve(matches.size());
   const Keyframe& newest = history_.front();
   for (const FeatureMatch& m : matches) {
@@ -587,7 +587,8 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
       if (seen == last_seen_.end()) continue;
       const std::optional<Pose3> moved = (*prediction_)(seen->second.frame);
       if (moved)
-        sightings.push_back({label, *moved * seen->second.centroid, seen->second.radius_m});
+        sightings.push_back({label, *moved * seen->second.centroid, seen->second.radius_m,
+                             std::max(0.0, frame.time_s - seen->second.time_s)});
     }
     std::vector<Vec3> points;
     for (int f : features) {
@@ -612,7 +613,7 @@ void LabelTracker::RememberAppearance(const StereoFrame& frame, const std::vecto
   }
   for (const auto& [label, where] : points) {
     if (int(where.size()) >= options_.evidence.min_points) {
-      last_seen_[label] = {frame.index, Centroid(where), Extent(where) / 2};
+      last_seen_[label] = {frame.index, frame.time_s, Centroid(where), Extent(where) / 2};
     }
   }
   for (auto& [label, descriptors] : looks) {

@@ -191,6 +191,7 @@ class LabelTracker {
   std::map<int, Appearance> appearance_;  // each mover's looks over its last key frames
   struct LastSeen {
     int frame = -1;                // the key frame's frame index
+    double time_s = 0;             // its capture time [s]
     Vec3 centroid = Vec3::Zero();  // its points' centre in that key frame's camera [m]
     double radius_m = 0;
   };

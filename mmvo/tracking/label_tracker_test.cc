@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -158,6 +159,34 @@ TEST(LabelTracker, ABoxThatStartsMovingLeavesTheStaticLabel) {
   EXPECT_GE(first_box_label_frame, 20);
   EXPECT_LE(first_box_label_frame, 30) << "found within two key frames of starting to move";
   EXPECT_GT(box_label, 0);
+}
+
+TEST(LabelTracker, AMoverThatStopsKeepsItsLabelAndStaysOutOfTheOdometry) {
+  Scene scene;
+  scene.box = MakeBox(9);
+  // Crossing from right to left at 0.75 m/s for 24 frames, then standing still in the world.
+  scene.world_from_box = [](int frame) {
+    return MakePose(Mat3::Identity(), Vec3(0.6 - 0.025 * std::min(frame, 24), 0.2, 4.5));
+  };
+  LabelTracker tracker(StereoRig{}, {});
+  const StereoRig rig;
+  int box_features = 0, kept = 0, usable = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Observed o = Observe(scene, rig, i);
+    const FrameLabels labels = tracker.Process(o.frame);
+    if (i < 40) continue;  // three key frames after it stopped
+    for (size_t f = 0; f < o.body.size(); ++f) {
+      if (o.body[f] != 1) continue;
+      ++box_features;
+      if (labels.labels[f] > 0) kept += 1, usable += labels.static_usable[f];
+    }
+  }
+  ASSERT_GT(box_features, 0);
+  EXPECT_GT(double(kept) / box_features, 0.9) << "a box that stops is still a body of its own";
+  // Its points kept their label by their motion before it stopped (verified): the odometry
+  // must not take them for the static world, it may move again.
+  EXPECT_LT(double(usable) / std::max(kept, 1), 0.05);
+  EXPECT_EQ(tracker.registry().stats().size(), 2u) << "no second label for the box";
 }
 
 TEST(LabelTracker, RefusesInvalidOptions) {

@@ -1,6 +1,7 @@
 #include "mmvo/tracking/reidentify.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "mmvo/io/check_options.h"
 
@@ -34,6 +35,7 @@ std::string ReidOptions::Check() const {
   if (min_matches < 1) return "min_matches must be >= 1";
   if (!(min_share >= 0 && min_share <= 1)) return "min_share must be in [0, 1]";
   if (!(max_position_gap_m >= 0)) return "max_position_gap_m must be >= 0";
+  if (!(max_mover_speed_mps >= 0)) return "max_mover_speed_mps must be >= 0";
   if (look_spacing_keyframes < 1 || max_looks < 1) {
     return "look_spacing_keyframes and max_looks must be >= 1";
   }
@@ -75,10 +77,14 @@ int ReidentifyByPosition(const Vec3& centroid, const std::vector<Sighting>& sigh
                          const ReidOptions& o) {
   CheckOptions(o, "re-identification options");
   int best = -1;
-  double best_gap = 0;
+  double best_share = 0;  // the gap over the reach
   for (const Sighting& s : sightings) {
+    if (!(s.lost_s >= 0)) throw std::invalid_argument("a sighting's lost_s must be >= 0");
+    const double reach = o.max_position_gap_m + o.max_mover_speed_mps * s.lost_s;
     const double gap = (s.centroid - centroid).norm() - s.radius_m;
-    if (gap <= o.max_position_gap_m && (best < 0 || gap < best_gap)) best = s.label, best_gap = gap;
+    if (gap > reach) continue;
+    const double share = reach > 0 ? gap / reach : 0;
+    if (best < 0 || share < best_share) best = s.label, best_share = share;
   }
   return best;
 }

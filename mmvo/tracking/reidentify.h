@@ -29,6 +29,9 @@ struct ReidOptions {
   // continues its label when no look matches: a spinning box shows other faces, a far one too
   // few features to match [m].
   double max_position_gap_m = 0.75;
+  // The gap grows with the time the mover has been lost: it may have gone on at up to this
+  // speed, round a corner the robot has yet to turn (a person walks 1.4 m/s) [m/s].
+  double max_mover_speed_mps = 1.5;
   std::string Check() const;  // empty when valid
 };
 
@@ -55,10 +58,12 @@ struct Sighting {
   int label = -1;
   Vec3 centroid = Vec3::Zero();  // centre of its points [m]
   double radius_m = 0;           // half the diagonal of their box [m]
+  double lost_s = 0;             // time since it was last seen [s]
 };
 
-// The label among `sightings` whose centre is nearest `centroid`, within its radius plus
-// options.max_position_gap_m; -1 if none.
+// The label among `sightings` whose centre is within its radius plus its reach of `centroid`
+// (options.max_position_gap_m plus options.max_mover_speed_mps times the time it has been
+// lost), the nearest in units of that reach; -1 if none.
 int ReidentifyByPosition(const Vec3& centroid, const std::vector<Sighting>& sightings,
                          const ReidOptions& options);
 

@@ -86,5 +86,27 @@ TEST(Reidentify, ByPositionTheNearestWithinItsRadiusAndTheGap) {
   EXPECT_EQ(ReidentifyByPosition(Vec3(0, 0, 4), {}, o), -1);
 }
 
+// A mover lost for a while may have gone on: the gap allowed grows by the speed it may have
+// had, and the nearest in units of its reach wins.
+TEST(Reidentify, ByPositionTheReachGrowsWithTheTimeLost) {
+  ReidOptions o;
+  o.max_position_gap_m = 0.5;
+  o.max_mover_speed_mps = 1;
+  const Vec3 seen_at(0, 0, 4);
+  const Vec3 now(2.4, 0, 4);  // 2 m beyond the radius of 0.4 m
+  EXPECT_EQ(ReidentifyByPosition(now, {{3, seen_at, 0.4, 1.0}}, o), -1) << "reach 1.5 m";
+  EXPECT_EQ(ReidentifyByPosition(now, {{3, seen_at, 0.4, 1.5}}, o), 3) << "reach 2 m";
+  // Label 5 is 1 m away and was lost 1 s ago (reach 1.5 m: 0.67 of it); 3 is 2 m away, lost
+  // 3 s ago (reach 3.5 m: 0.57 of it).
+  const std::vector<Sighting> two = {{3, seen_at, 0.4, 3.0}, {5, Vec3(2.4, 0, 5.4), 0.4, 1.0}};
+  EXPECT_EQ(ReidentifyByPosition(now, two, o), 3);
+  EXPECT_EQ(ReidentifyByPosition(now, {two[1]}, o), 5) << "within its reach";
+  o.max_mover_speed_mps = 0;
+  EXPECT_EQ(ReidentifyByPosition(now, {{3, seen_at, 0.4, 10.0}}, o), -1) << "no speed, no reach";
+  EXPECT_THROW(ReidentifyByPosition(now, {{3, seen_at, 0.4, -1.0}}, o), std::invalid_argument);
+  o.max_mover_speed_mps = -1;
+  EXPECT_NE(o.Check(), "");
+}
+
 }  // namespace
 }  // namespace mmvo
