@@ -90,6 +90,7 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"tracking.evidence.residual_cap_chi2", &t.evidence.residual_cap_chi2},
       {"tracking.evidence.penalty_per_parameter", &t.evidence.penalty_per_parameter},
       {"tracking.evidence.min_points", &t.evidence.min_points},
+      {"tracking.evidence.keep_margin_chi2", &t.evidence.keep_margin_chi2},
       {"tracking.evidence.keep_still_movers", &t.evidence.keep_still_movers},
       {"tracking.knn.k", &t.knn.k},
       {"tracking.knn.max_distance_m", &t.knn.max_distance_m},
@@ -123,6 +124,7 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"tracking.scan.grow_margin_chi2", &t.scan.grow_margin_chi2},
       {"tracking.object_extent_m", &t.object_extent_m},
       {"tracking.retire_after_keyframes", &t.retire_after_keyframes},
+      {"tracking.ground_band_m", &t.ground_band_m},
   };
 }
 

@@ -51,8 +51,10 @@ class Labeller {
     if (mode == RunMode::kMulti) tracker_ = std::make_unique<LabelTracker>(rig, options.tracking);
   }
   // `ref_from_cam`: the robot's poses of the frames before this one.
+  // `world_from_ref`: the start pose, when the dataset has one (the floor is world z = 0).
   FrameLabels Label(const StereoFrame& frame, const StereoOdometry& odometry,
-                    const std::vector<Pose3>& ref_from_cam, StageTimes* times, int* keyframes) {
+                    const std::vector<Pose3>& ref_from_cam,
+                    const std::optional<Pose3>& world_from_ref, StageTimes* times, int* keyframes) {
     if (!tracker_) {
       FrameLabels all;
       all.labels.assign(frame.features.size(), LabelRegistry::kStatic);
@@ -65,7 +67,13 @@ class Labeller {
       if (earlier < 0 || earlier >= int(ref_from_cam.size())) return std::nullopt;
       return odometry.PredictedRefFromCam().inverse() * ref_from_cam[earlier];
     };
-    FrameLabels labels = tracker_->Process(frame, prediction);
+    std::optional<GroundPlane> ground;
+    if (world_from_ref) {
+      const Pose3 world_from_cam = *world_from_ref * odometry.PredictedRefFromCam();
+      ground = GroundPlane{world_from_cam.rotation().row(2).transpose(),
+                           world_from_cam.translation().z()};
+    }
+    FrameLabels labels = tracker_->Process(frame, prediction, ground);
     AddTimes(labels.timings, times);
     *keyframes += labels.keyframe;
     return labels;
@@ -192,8 +200,8 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
     summary.times.total_ms["read"] += MsSince(start);
     FrontendTimings frontend_times;
     const StereoFrame frame = frontend.Process(left, right, i, sequence.time_s(i), &frontend_times);
-    const FrameLabels labels =
-        labeller.Label(frame, odometry, ref_from_cam, &summary.times, &summary.label_keyframes);
+    const FrameLabels labels = labeller.Label(frame, odometry, ref_from_cam, sequence.start_pose(),
+                                              &summary.times, &summary.label_keyframes);
     // The robot's odometry sees the static world only (classic mode: every feature).
     const TrackResult track =
         odometry.Track(frame, request.mode == RunMode::kMulti ? &labels.static_usable : nullptr);

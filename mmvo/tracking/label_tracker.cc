@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -39,6 +40,13 @@ std::vector<int> PassLabels(const std::vector<FeatureMatch>& matches,
   std::vector<int> labels(to_features, LabelRegistry::kNoLabel);
   for (const FeatureMatch& m : matches) labels[m.to] = from_labels[m.from];
   return labels;
+}
+
+// The label of an entry of a label list or of a label-keyed map.
+int LabelOf(int label) { return label; }
+template <typename Value>
+int LabelOf(const std::pair<const int, Value>& entry) {
+  return entry.first;
 }
 
 // Median normalised residual^2 of the correspondences under a motion.
@@ -81,6 +89,7 @@ std::string LabelTrackerOptions::Check() const {
   if (std::string e = scan.Check(); !e.empty()) return "scan: " + e;
   if (!(object_extent_m > 0)) return "object_extent_m must be > 0";
   if (retire_after_keyframes < 1) return "retire_after_keyframes must be >= 1";
+  if (!(ground_band_m >= 0)) return "ground_band_m must be >= 0";
   return "";
 }
 
@@ -90,7 +99,8 @@ LabelTracker::LabelTracker(const StereoRig& rig, const LabelTrackerOptions& opti
       segmenter_(options.segmentation),
       registry_(options.retire_after_keyframes) {}
 
-FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPrediction& prediction) {
+FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPrediction& prediction,
+                                  const std::optional<GroundPlane>& ground) {
   FrameLabels out;
   if (history_.empty()) {
     // The first frame is a key frame; until a segmentation says otherwise, its stereo points
@@ -115,12 +125,15 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
                  (int(matches.size()) < options_.keyframe_min_matches &&
                   frames_since_keyframe_ >= options_.keyframe_min_interval);
   if (out.keyframe) {
-    LabelKeyframe(frame, matches, prediction, &out);
+    LabelKeyframe(frame, matches, prediction, ground, &out);
     return out;
   }
   start = Clock::now();
   std::vector<int> labels = PassLabels(matches, history_.front().labels, frame.features.size());
   LabelNewPoints(frame, &labels);
+  std::vector<uint8_t> verified(labels.size(), 0);
+  for (const FeatureMatch& m : matches) verified[m.to] = history_.front().verified[m.from];
+  LabelFloor(frame, ground, verified, &labels);
   out.timings.vote_ms = MsSince(start);
   registry_.ObserveFrame(frame.index, labels, -1);
   Publish(labels, &out);
@@ -128,7 +141,8 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
 }
 
 void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
-                                 const StaticPrediction& prediction, FrameLabels* out) {
+                                 const StaticPrediction& prediction,
+                                 const std::optional<GroundPlane>& ground, FrameLabels* out) {
   const std::optional<Pose3> static_motion =
       prediction ? prediction(last_keyframe_frame()) : std::nullopt;
   prediction_ = prediction ? &prediction : nullptr;
@@ -201,6 +215,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   ConfirmOrReject(matches, points, resolved, &labels);
   ScanStatic(frame, baseline, window_matches, &labels, &verified);
   LabelNewPoints(frame, &labels);
+  LabelFloor(frame, ground, verified, &labels);
   out->timings.vote_ms += MsSince(start);
 
   ++keyframes_;
@@ -567,35 +582,45 @@ void LabelTracker::FollowEgoMotion(const std::vector<double>& ego,
 int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<int>& features,
                                   const std::vector<int>& taken) {
   std::map<int, Appearance> lost;
+  std::vector<int> held;  // confirmed movers this key frame still shows
   for (const auto& [label, look] : appearance_) {
-    const bool held =
+    const bool shown =
         std::find(taken.begin(), taken.end(), label) != taken.end() || in_view_.count(label);
     const LabelStats& s = registry_.stats().at(label);
-    if (!held && s.confirmed && !s.rejected &&
-        keyframes_ + 1 - look.keyframe <= options_.reid.recall_keyframes) {
+    if (!s.confirmed || s.rejected) continue;
+    if (shown && registry_.IsLive(label)) held.push_back(label);
+    if (!shown && keyframes_ + 1 - look.keyframe <= options_.reid.recall_keyframes) {
       lost.emplace(label, look);
     }
   }
   std::vector<Descriptor> descriptors;
   for (int f : features) descriptors.push_back(frame.features[f].descriptor);
   int recognised = Reidentify(descriptors, lost, options_.reid);
-  if (recognised < 0 && prediction_) {
-    // Not by its look: by where a lost mover was last seen, carried by the robot's motion.
-    std::vector<Sighting> sightings;
-    for (const auto& [label, look] : lost) {
+  std::vector<Vec3> points;
+  for (int f : features) {
+    if (frame.features[f].HasStereo()) points.push_back(frame.features[f].point_cam);
+  }
+  // Where a mover was last seen, carried into this frame by the robot's motion.
+  const auto sightings = [&](const auto& labels) {
+    std::vector<Sighting> out;
+    for (const auto& entry : labels) {
+      const int label = LabelOf(entry);
       const auto seen = last_seen_.find(label);
       if (seen == last_seen_.end()) continue;
       const std::optional<Pose3> moved = (*prediction_)(seen->second.frame);
       if (moved)
-        sightings.push_back({label, *moved * seen->second.centroid, seen->second.radius_m,
-                             std::max(0.0, frame.time_s - seen->second.time_s)});
+        out.push_back({label, *moved * seen->second.centroid, seen->second.radius_m,
+                       std::max(0.0, frame.time_s - seen->second.time_s)});
     }
-    std::vector<Vec3> points;
-    for (int f : features) {
-      if (frame.features[f].HasStereo()) points.push_back(frame.features[f].point_cam);
-    }
-    if (!points.empty()) {
-      recognised = ReidentifyByPosition(Centroid(points), sightings, options_.reid);
+    return out;
+  };
+  if (recognised < 0 && prediction_ && !points.empty()) {
+    // Not by its look: by where a lost mover was last seen. Else the motion may be more of a
+    // mover this key frame shows (the scan and the segmentation may see one body in two
+    // groups): by where that one was seen last.
+    recognised = ReidentifyByPosition(Centroid(points), sightings(lost), options_.reid);
+    if (recognised < 0) {
+      recognised = ReidentifyByPosition(Centroid(points), sightings(held), options_.reid);
     }
   }
   if (recognised < 0) return registry_.Create(keyframes_ + 1);
@@ -626,6 +651,19 @@ void LabelTracker::RememberAppearance(const StereoFrame& frame, const std::vecto
            registry_.stats().at(entry.first).rejected;
   });
   std::erase_if(last_seen_, [&](const auto& entry) { return !appearance_.count(entry.first); });
+}
+
+void LabelTracker::LabelFloor(const StereoFrame& frame, const std::optional<GroundPlane>& ground,
+                              const std::vector<uint8_t>& verified,
+                              std::vector<int>* labels) const {
+  if (!ground || options_.ground_band_m <= 0) return;
+  for (size_t f = 0; f < frame.features.size(); ++f) {
+    const FrameFeature& feature = frame.features[f];
+    if ((*labels)[f] > LabelRegistry::kStatic && !verified[f] && feature.HasStereo() &&
+        std::abs(ground->Height(feature.point_cam)) <= options_.ground_band_m) {
+      (*labels)[f] = LabelRegistry::kStatic;
+    }
+  }
 }
 
 void LabelTracker::LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const {

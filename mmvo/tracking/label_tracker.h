@@ -71,6 +71,10 @@ struct LabelTrackerOptions {
                                   // world is the widest cluster (extent: the diagonal of its
                                   // points' 10-90 % box) [m]
   int retire_after_keyframes = 10;  // a label no key frame carried for this many retires
+  double ground_band_m = 0.02;      // a stereo point this close to the floor (where the robot's
+                                    // predicted pose puts it, Process' `ground`) whose mover label
+                                    // only its neighbours gave it (kNN) is static: the floor does
+                                    // not move, and what moves stands on it; 0: no floor prior [m]
   std::string Check() const;        // empty when valid
 };
 
@@ -78,6 +82,14 @@ struct LabelTrackerOptions {
 // being labelled (to = motion * from): its odometry's pose of the earlier frame and its
 // constant-velocity prediction of this one. Empty (std::nullopt) where it has none.
 using StaticPrediction = std::function<std::optional<Pose3>(int earlier_frame)>;
+
+// The floor in the frame's camera: a point p's height above it is up.dot(p) + offset (world
+// z = 0 under the robot's predicted pose of the frame).
+struct GroundPlane {
+  Vec3 up = Vec3::Zero();  // the world's up axis in the camera [unit]
+  double offset = 0;       // the camera's height above the floor [m]
+  double Height(const Vec3& p) const { return up.dot(p) + offset; }
+};
 
 struct TrackerTimings {
   double match_ms = 0;         // descriptor matching to the key frames
@@ -106,7 +118,9 @@ class LabelTracker {
   // Labels of the next frame of the sequence (frames in order). `prediction`, when given, is
   // the robot's own (its odometry on the static label): the static world is what moves so, and
   // a cluster that does is static whatever its votes.
-  FrameLabels Process(const StereoFrame& frame, const StaticPrediction& prediction = {});
+  // `ground`, when given, is the floor under the robot's prediction (options.ground_band_m).
+  FrameLabels Process(const StereoFrame& frame, const StaticPrediction& prediction = {},
+                      const std::optional<GroundPlane>& ground = std::nullopt);
   // The frame index of the last key frame, -1 before the first frame.
   int last_keyframe_frame() const { return history_.empty() ? -1 : history_.front().frame.index; }
   const LabelRegistry& registry() const { return registry_; }
@@ -128,7 +142,8 @@ class LabelTracker {
   // The match options between two frames: the flow gate grows with their gap.
   DescriptorMatchOptions MatchOptions(const StereoFrame& from, const StereoFrame& to) const;
   void LabelKeyframe(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
-                     const StaticPrediction& prediction, FrameLabels* out);
+                     const StaticPrediction& prediction, const std::optional<GroundPlane>& ground,
+                     FrameLabels* out);
   // Per current feature, the label its match carries in each window key frame, newest first;
   // `window_matches` receives the matches to each window key frame.
   std::vector<PassedLabels> PassedByWindow(
@@ -166,6 +181,9 @@ class LabelTracker {
   // The labels shown (candidates hidden as -1) and the features the robot's odometry may use.
   void Publish(const std::vector<int>& labels, FrameLabels* out) const;
   void LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const;
+  // Points on the floor whose mover label no motion backed (`verified`) take the static label.
+  void LabelFloor(const StereoFrame& frame, const std::optional<GroundPlane>& ground,
+                  const std::vector<uint8_t>& verified, std::vector<int>* labels) const;
   // Moves the static label to the cluster that follows the robot's predicted motion (`ego`: per
   // cluster, the median residual^2 under it) when the holder does not.
   void FollowEgoMotion(const std::vector<double>& ego, const std::vector<double>& extents,

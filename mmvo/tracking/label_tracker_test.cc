@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -189,6 +190,35 @@ TEST(LabelTracker, AMoverThatStopsKeepsItsLabelAndStaysOutOfTheOdometry) {
   EXPECT_EQ(tracker.registry().stats().size(), 2u) << "no second label for the box";
 }
 
+// The floor prior relabels only what no motion backed: the box's face that lies on the floor
+// plane moved with the box, and keeps its label.
+TEST(LabelTracker, ABoxFaceOnTheFloorKeepsTheLabelItsMotionGave) {
+  Scene scene;
+  scene.box = MakeBox(5);
+  scene.world_from_box = [](int frame) {
+    return MakePose(Mat3::Identity(), Vec3(0.6 - 0.02 * frame, 0.2, 3.0 + 0.02 * frame));
+  };
+  // The box's lower face (y = 0.2 + 0.4, y pointing down) on the floor: height 0.6 - y.
+  const GroundPlane floor{Vec3(0, -1, 0), 0.6};
+  EXPECT_DOUBLE_EQ(floor.Height(Vec3(1, 0.6, 5)), 0);
+  EXPECT_DOUBLE_EQ(floor.Height(Vec3(1, -0.4, 5)), 1);
+  LabelTracker tracker(StereoRig{}, {});
+  const StereoRig rig;
+  int on_floor = 0, kept = 0;
+  for (int i = 0; i < 45; ++i) {
+    const Observed o = Observe(scene, rig, i);
+    const FrameLabels labels = tracker.Process(o.frame, {}, floor);
+    if (i < 10) continue;
+    for (size_t f = 0; f < o.body.size(); ++f) {
+      if (o.body[f] != 1 || !o.frame.features[f].HasStereo()) continue;
+      if (std::abs(floor.Height(o.frame.features[f].point_cam)) > 0.02) continue;
+      ++on_floor, kept += labels.labels[f] > 0;
+    }
+  }
+  ASSERT_GT(on_floor, 50);
+  EXPECT_GT(double(kept) / on_floor, 0.9);
+}
+
 TEST(LabelTracker, RefusesInvalidOptions) {
   LabelTrackerOptions o;
   o.keyframe_interval = 0;
@@ -196,6 +226,9 @@ TEST(LabelTracker, RefusesInvalidOptions) {
   o = {};
   o.vote.weights.clear();
   EXPECT_NE(o.Check().find("vote: weights"), std::string::npos) << o.Check();
+  o = {};
+  o.ground_band_m = -1;
+  EXPECT_NE(o.Check(), "");
 }
 
 }  // namespace
