@@ -42,13 +42,6 @@ std::vector<int> PassLabels(const std::vector<FeatureMatch>& matches,
   return labels;
 }
 
-// The label of an entry of a label list or of a label-keyed map.
-int LabelOf(int label) { return label; }
-template <typename Value>
-int LabelOf(const std::pair<const int, Value>& entry) {
-  return entry.first;
-}
-
 // Median normalised residual^2 of the correspondences under a motion.
 double MedianResidual2(const std::vector<Correspondence>& c, const std::vector<int>& members,
                        const Pose3& motion) {
@@ -601,10 +594,9 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
     if (frame.features[f].HasStereo()) points.push_back(frame.features[f].point_cam);
   }
   // Where a mover was last seen, carried into this frame by the robot's motion.
-  const auto sightings = [&](const auto& labels) {
+  const auto sightings = [&](const std::vector<int>& labels) {
     std::vector<Sighting> out;
-    for (const auto& entry : labels) {
-      const int label = LabelOf(entry);
+    for (int label : labels) {
       const auto seen = last_seen_.find(label);
       if (seen == last_seen_.end()) continue;
       const std::optional<Pose3> moved = (*prediction_)(seen->second.frame);
@@ -618,7 +610,9 @@ int LabelTracker::NewOrRecognised(const StereoFrame& frame, const std::vector<in
     // Not by its look: by where a lost mover was last seen. Else the motion may be more of a
     // mover this key frame shows (the scan and the segmentation may see one body in two
     // groups): by where that one was seen last.
-    recognised = ReidentifyByPosition(Centroid(points), sightings(lost), options_.reid);
+    std::vector<int> lost_labels;
+    for (const auto& [label, look] : lost) lost_labels.push_back(label);
+    recognised = ReidentifyByPosition(Centroid(points), sightings(lost_labels), options_.reid);
     if (recognised < 0) {
       recognised = ReidentifyByPosition(Centroid(points), sightings(held), options_.reid);
     }
