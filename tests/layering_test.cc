@@ -41,7 +41,7 @@ const std::vector<Layer>& Table() {
     const std::vector<std::string> frontend = Plus(kMmvoBase, {"mmvo/frontend"});
     const std::vector<std::string> one_body =
         Plus(frontend, {"mmvo/segmentation", "mmvo/odometry"});
-    const std::vector<std::string> tracking = Plus(one_body, {"mmvo/tracking"});
+    const std::vector<std::string> tracking = Plus(one_body, {"mmvo/tracking", "mmvo/conversion"});
     const std::vector<std::string> pipeline = Plus(tracking, {"mmvo/pipeline", "mmvo/eval"});
     const std::vector<std::string> scenario = Plus(kMmvoBase, {"sim/texture", "sim/scenario"});
     const std::vector<std::string> world = Plus(scenario, {"sim/motion", "sim/world"});
@@ -55,6 +55,8 @@ const std::vector<Layer>& Table() {
         {"mmvo/segmentation", frontend},
         {"mmvo/odometry", frontend},
         {"mmvo/tracking", one_body},
+        // One odometry per object label: beside tracking, which it does not need.
+        {"mmvo/conversion", one_body},
         {"mmvo/pipeline", tracking},
         // The judge depends on nothing it judges.
         {"mmvo/eval", kMmvoBase},

@@ -78,7 +78,7 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
   e.estimate = estimate.string();
   e.scenario = ScenarioName(dataset);
   const Trajectory truth = ReadRequired(dataset / "gt" / "cam0.tum", "ground truth of the robot");
-  const EstimateFolder folder = ReadEstimateFolder(estimate);
+  const EstimateFolder folder = ReadEstimateFolder(estimate, options.objects);
   if (!fs::exists(estimate / "cam0.tum")) {
     throw InputError((estimate / "cam0.tum").string() + ": missing (the robot's estimate)");
   }

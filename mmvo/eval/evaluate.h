@@ -17,7 +17,8 @@
 namespace mmvo {
 
 struct EvaluationOptions {
-  MatchOptions match;  // time association of estimate and ground truth
+  MatchOptions match;               // time association of estimate and ground truth
+  std::string objects = "objects";  // the estimate's folder of object trajectories
   std::string Check() const { return match.Check(); }
 };
 

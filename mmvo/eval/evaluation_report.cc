@@ -114,6 +114,16 @@ std::string Evaluation::Table() const {
                 "  robot: ATE SE(3) %.4f m, RPE %.4f m / %.4f deg per frame, drift %.2f %%\n",
                 robot.ate_se3_m, robot.rpe_position_m, robot.rpe_rotation_deg, robot.drift_percent);
   table += line;
+  for (const ObjectEvaluation& o : objects) {
+    if (o.label < 0) continue;
+    const ObjectMetrics& m = o.metrics;
+    std::snprintf(line, sizeof(line),
+                  "  Object_%d (label %d): offset position %.4f m, motion error %.4f m / %.4f "
+                  "deg, coverage %.1f %% (%.1f %% after detection)\n",
+                  o.gt_id, o.label, m.rmse_position_offset_m, m.motion_error_position_m,
+                  m.motion_error_rotation_deg, 100 * m.coverage, 100 * m.coverage_after_detection);
+    table += line;
+  }
   if (!segmentation) return table + NotEvaluated(segmentation_not_evaluated);
   const SegmentationMetrics& s = *segmentation;
   std::snprintf(line, sizeof(line),
@@ -149,10 +159,14 @@ std::string Evaluation::Json() const {
     object["gt_id"] = o.gt_id;
     object["label"] = o.label;
     object["rmse_position_m"] = o.metrics.rmse_position_m;
+    object["rmse_position_offset_m"] = o.metrics.rmse_position_offset_m;
+    object["best_offset_m"] = {o.metrics.best_offset_m.x(), o.metrics.best_offset_m.y(),
+                               o.metrics.best_offset_m.z()};
     object["rmse_rotation_deg"] = o.metrics.rmse_rotation_deg;
     object["motion_error_position_m"] = o.metrics.motion_error_position_m;
     object["motion_error_rotation_deg"] = o.metrics.motion_error_rotation_deg;
     object["coverage"] = o.metrics.coverage;
+    object["coverage_after_detection"] = o.metrics.coverage_after_detection;
     object["failed"] = o.metrics.failed;
     j["objects"].push_back(object);
   }

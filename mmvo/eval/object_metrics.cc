@@ -34,6 +34,21 @@ void MotionErrors(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, O
   m.motion_error_rotation_deg = Rms(angle);
 }
 
+// The offset d in the estimate's body frame minimising sum ||t_gt - (t_est + R_est d)||^2:
+// d = (sum R^T R)^-1 sum R^T (t_gt - t_est) = mean of R^T (t_gt - t_est), as R^T R = I.
+void OffsetError(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, ObjectMetrics& m) {
+  Vec3 sum = Vec3::Zero();
+  for (size_t k = 0; k < gt.size(); ++k) {
+    sum += est[k].linear().transpose() * (gt[k].translation() - est[k].translation());
+  }
+  m.best_offset_m = sum / double(gt.size());
+  std::vector<double> position;
+  for (size_t k = 0; k < gt.size(); ++k) {
+    position.push_back((gt[k].translation() - est[k] * m.best_offset_m).norm());
+  }
+  m.rmse_position_offset_m = Rms(position);
+}
+
 }  // namespace
 
 ObjectMetrics EvaluateObject(const Trajectory& truth, const Trajectory& estimate,
@@ -48,6 +63,8 @@ ObjectMetrics EvaluateObject(const Trajectory& truth, const Trajectory& estimate
     m.failed = true;
     return m;
   }
+  // Pairs come in time order: the first one is the first matched estimate.
+  m.coverage_after_detection = double(pairs.size()) / (visible.size() - pairs.front().first);
   std::vector<Pose3> gt, est;
   for (const auto& [i, j] : pairs) gt.push_back(visible[i].pose), est.push_back(estimate[j].pose);
   // The estimate's body axes against the box's, at the first matched frame.
@@ -61,6 +78,7 @@ ObjectMetrics EvaluateObject(const Trajectory& truth, const Trajectory& estimate
   m.rmse_position_m = Rms(position);
   m.rmse_rotation_deg = Rms(angle);
   MotionErrors(gt, est, m);
+  OffsetError(gt, est, m);
   m.failed = eval_internal::Failed(m.coverage, m.rmse_position_m, sequence_distance_m);
   return m;
 }

@@ -60,6 +60,22 @@ TEST(ObjectMetrics, BodyFrameOffsetLeavesTheMotionErrorAtZero) {
   EXPECT_NEAR(m.rmse_position_m, std::sqrt(0.2 * 0.2 + 0.1 * 0.1 + 0.3 * 0.3), 1e-9);
   EXPECT_NEAR(m.motion_error_position_m, 0, 1e-9);
   EXPECT_NEAR(m.motion_error_rotation_deg, 0, 1e-5);
+  EXPECT_NEAR(m.rmse_position_offset_m, 0, 1e-9) << "a constant body-frame offset is found";
+  // est = gt * body, so the box centre is est * body^-1 (0 0 0).
+  EXPECT_LT((m.best_offset_m - body.inverse().translation()).norm(), 1e-9);
+}
+
+TEST(ObjectMetrics, OffsetErrorKeepsWhatNoBodyOffsetExplains) {
+  // A constant world-frame offset a: on a spinning box no body point follows it. With b the
+  // mean of R^T a over the frames, the best offset leaves mean |R b - a|^2 = |a|^2 - |b|^2.
+  const Trajectory gt = Box(200);
+  Trajectory est = gt;
+  for (auto& p : est) p.pose.translation() += Vec3(0.1, 0, 0);
+  const ObjectMetrics m = EvaluateObject(gt, est, Times(gt), 25.0);
+  EXPECT_NEAR(m.rmse_position_m, 0.1, 1e-12);
+  // The box turns 0.3 rad/s for 200 frames at 30 Hz, about 2 rad, so |b| = 0.1 sin(1) / 1 up
+  // to the sampling: the RMSE is 0.1 sqrt(1 - sin(1)^2).
+  EXPECT_NEAR(m.rmse_position_offset_m, 0.1 * std::sqrt(1 - std::pow(std::sin(1.0), 2)), 2e-4);
 }
 
 TEST(ObjectMetrics, CoverageCountsOnlyVisibleFrames) {
@@ -69,6 +85,7 @@ TEST(ObjectMetrics, CoverageCountsOnlyVisibleFrames) {
   for (int i = 40; i < 200; ++i) visible.push_back(gt[i].time_s);  // visible from frame 40
   const ObjectMetrics m = EvaluateObject(gt, est, visible, 25.0);
   EXPECT_NEAR(m.coverage, 150.0 / 160, 1e-12);
+  EXPECT_DOUBLE_EQ(m.coverage_after_detection, 1.0);
   EXPECT_FALSE(m.failed);
   visible.clear();
   for (int i = 0; i < 200; ++i) visible.push_back(gt[i].time_s);

@@ -45,16 +45,20 @@ fs::path LabelPath(const fs::path& estimate, int frame) {
   return estimate / "labels" / FrameFileName(frame, ".txt");
 }
 
-EstimateFolder ReadEstimateFolder(const fs::path& estimate) {
+EstimateFolder ReadEstimateFolder(const fs::path& estimate, const fs::path& objects) {
   if (!fs::is_directory(estimate)) throw InputError(estimate.string() + ": not a folder");
   EstimateFolder folder;
   if (fs::exists(estimate / "cam0.tum")) folder.cam0 = ReadTum(estimate / "cam0.tum");
-  if (!fs::is_directory(estimate / "objects")) return folder;
-  for (const auto& entry : fs::directory_iterator(estimate / "objects")) {
+  if (objects != "objects" && !fs::is_directory(estimate / objects)) {
+    throw InputError((estimate / objects).string() + ": not a folder (the objects asked for)");
+  }
+  if (!fs::is_directory(estimate / objects)) return folder;
+  for (const auto& entry : fs::directory_iterator(estimate / objects)) {
     const std::string stem = entry.path().stem().string();
     const bool numeric = !stem.empty() && stem.find_first_not_of("0123456789") == std::string::npos;
     if (entry.path().extension() != ".tum" || !numeric) {
-      throw InputError(entry.path().string() + ": expected objects/<label>.tum with a number");
+      throw InputError(entry.path().string() + ": expected " + objects.string() +
+                       "/<label>.tum with a number");
     }
     folder.objects[std::stoi(stem)] = ReadTum(entry.path());
   }

@@ -30,8 +30,11 @@ struct EstimateFolder {
   std::map<int, Trajectory> objects;  // by label
 };
 
-// Reads cam0.tum and objects/*.tum (labels are read per frame with ReadLabels). Throws
-// InputError for a missing folder, a malformed file, or an object file not named <label>.tum.
-EstimateFolder ReadEstimateFolder(const std::filesystem::path& estimate);
+// Reads cam0.tum and objects/*.tum (labels are read per frame with ReadLabels); `objects`, when
+// given, is another folder of object trajectories inside the estimate (e.g.
+// object_variants/surface_centroid_online). Throws InputError for a missing folder, a
+// malformed file, or an object file not named <label>.tum.
+EstimateFolder ReadEstimateFolder(const std::filesystem::path& estimate,
+                                  const std::filesystem::path& objects = "objects");
 
 }  // namespace mmvo

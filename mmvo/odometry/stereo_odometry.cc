@@ -35,6 +35,7 @@ std::string OdometryOptions::Check() const {
   if (keyframe_interval < 1 || keyframe_min_matches < 0) {
     return "keyframe_interval must be >= 1 and keyframe_min_matches >= 0";
   }
+  if (restart_on_loss != 0 && restart_on_loss != 1) return "restart_on_loss must be 0 or 1";
   return "";
 }
 
@@ -163,7 +164,8 @@ void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
 }
 
 TrackResult StereoOdometry::Track(const StereoFrame& frame,
-                                  const std::vector<uint8_t>* usable_feature) {
+                                  const std::vector<uint8_t>* usable_feature,
+                                  const Pose3* start_ref_from_cam) {
   const std::vector<uint8_t> all(frame.features.size(), 1);
   const std::vector<uint8_t>& usable = usable_feature ? *usable_feature : all;
   if (usable.size() != frame.features.size()) {
@@ -174,7 +176,9 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     Restart(frame, Pose3::Identity(), usable, &result);
     return result;
   }
-  const Pose3 predicted_ref_from_cam = PredictedRefFromCam();
+  if (start_ref_from_cam) previous_cam_from_cam_ = Pose3::Identity();
+  const Pose3 predicted_ref_from_cam =
+      start_ref_from_cam ? *start_ref_from_cam : PredictedRefFromCam();
   if (restarted_blind_) {
     // The last restart found too few points (a blank view): start again from this frame at
     // the predicted pose; the loss was already reported.
@@ -182,9 +186,18 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     return result;
   }
   auto lose = [&](const std::string& reason) {
+    if (start_ref_from_cam) {
+      // The pose was found otherwise, but the map does not match there: it starts again there.
+      Restart(frame, *start_ref_from_cam, usable, &result);
+      return result;
+    }
     // Chain a fresh map onto the predicted pose: the trajectory continues, with the error of
-    // one predicted step.
-    Restart(frame, predicted_ref_from_cam, usable, &result);
+    // one predicted step. Or keep the map for a pose found otherwise.
+    if (options_.restart_on_loss) {
+      Restart(frame, predicted_ref_from_cam, usable, &result);
+    } else {
+      result.ref_from_cam = predicted_ref_from_cam;
+    }
     result.lost = true;
     result.loss_reason = reason;
     return result;

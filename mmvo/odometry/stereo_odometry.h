@@ -25,6 +25,9 @@ struct OdometryOptions {
   LocalMapOptions map;                 // key-frame window, new points, culling
   int keyframe_interval = 5;           // a key frame at least every this many frames (paper)
   int keyframe_min_matches = 500;      // or when fewer points match the last key frame (paper)
+  int restart_on_loss = 1;             // 1: a loss restarts the map at the predicted pose, so the
+                                       // trajectory goes on (the robot); 0: the map is kept as it
+                                       // was, to track on from a pose found otherwise (a body)
   std::string Check() const;
 };
 
@@ -52,7 +55,11 @@ class StereoOdometry {
   StereoOdometry(const StereoRig& rig, const OdometryOptions& options);
   // Tracks one frame. usable_feature (optional, one flag per frame feature) limits tracking
   // to the features of this rigid body. The first frame defines the reference frame.
-  TrackResult Track(const StereoFrame& frame, const std::vector<uint8_t>* usable_feature = nullptr);
+  // start_ref_from_cam (optional) replaces the motion prediction: where the body was found
+  // again after a loss (options.restart_on_loss 0); the motion model starts again from rest,
+  // and where the map does not match there, it starts again at that pose (`initialised`).
+  TrackResult Track(const StereoFrame& frame, const std::vector<uint8_t>* usable_feature = nullptr,
+                    const Pose3* start_ref_from_cam = nullptr);
   const LocalMap& map() const { return map_; }
   // The constant-velocity prediction of the next frame's ref_from_cam (the identity before the
   // first frame).

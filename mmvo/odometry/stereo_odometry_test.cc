@@ -71,6 +71,34 @@ TEST(StereoOdometry, LossIsReportedAndTrackingResumes) {
   EXPECT_LT(e.worst_position_m, 0.01);
 }
 
+TEST(StereoOdometry, WithoutRestartALossKeepsTheMapForAPoseFoundAgain) {
+  const auto world = testing::MakeCorridor(6000, 8, 3);
+  OdometryOptions options;
+  options.restart_on_loss = 0;
+  StereoOdometry odometry(StereoRig{}, options);
+  const StereoRig rig;
+  const Pose3 ref_from_world = PathPose(0).inverse();
+  for (int i = 0; i < 45; ++i) {
+    StereoFrame frame = testing::ObserveWorld(world, rig, PathPose(i), i, 0.0, 11);
+    const bool blind = i >= 20 && i < 25;  // five frames without the body
+    if (blind) frame = StereoFrame{i, i / 30.0, 0, {}, {}};
+    const size_t points_before = odometry.map().points().size();
+    const Pose3 truth = ref_from_world * PathPose(i);
+    // After the gap, the pose is given (here slightly off: 2 cm, as a relocalisation finds it).
+    Pose3 found = truth;
+    found.translation() += Vec3(0.02, 0, 0);
+    const TrackResult r = odometry.Track(frame, nullptr, i == 25 ? &found : nullptr);
+    if (blind) {
+      EXPECT_TRUE(r.lost) << "frame " << i;
+      EXPECT_EQ(odometry.map().points().size(), points_before) << "the map stays, frame " << i;
+      continue;
+    }
+    EXPECT_FALSE(r.lost || (i > 0 && r.initialised)) << "frame " << i;
+    // Tracked against the old map: the 2 cm of the given pose are corrected.
+    EXPECT_LT((r.ref_from_cam.translation() - truth.translation()).norm(), 0.005) << "frame " << i;
+  }
+}
+
 TEST(StereoOdometry, TwoInstancesInOneProcessAgree) {
   const auto world = testing::MakeCorridor(4000, 8, 4);
   StereoOdometry a(StereoRig{}, {}), b(StereoRig{}, {});

@@ -16,16 +16,78 @@
 namespace mmvo {
 namespace {
 
-using FieldRef = std::variant<int*, double*, uint32_t*, std::vector<double>*>;
+using FieldRef = std::variant<int*, double*, uint32_t*, std::vector<double>*, std::string*>;
+using FieldList = std::vector<std::pair<std::string, FieldRef>>;
+
+// The fields of one odometry's options under `prefix` (the robot's and the objects').
+void AddOdometryFields(const std::string& prefix, OdometryOptions& d, FieldList* fields) {
+  const FieldList odometry = {
+      {prefix + "match.radius_px", &d.match.radius_px},
+      {prefix + "match.max_hamming", &d.match.max_hamming},
+      {prefix + "match.ratio", &d.match.ratio},
+      {prefix + "wide_radius_px", &d.wide_radius_px},
+      {prefix + "min_matches_narrow", &d.min_matches_narrow},
+      {prefix + "min_inliers", &d.min_inliers},
+      {prefix + "pnp.threshold_px", &d.pnp.threshold_px},
+      {prefix + "pnp.confidence", &d.pnp.confidence},
+      {prefix + "pnp.max_iterations", &d.pnp.max_iterations},
+      {prefix + "pnp.seed", &d.pnp.seed},
+      {prefix + "adjustment.pixel_sigma_px", &d.adjustment.pixel_sigma_px},
+      {prefix + "adjustment.chi2_stereo", &d.adjustment.chi2_stereo},
+      {prefix + "adjustment.chi2_mono", &d.adjustment.chi2_mono},
+      {prefix + "adjustment.pose_iterations", &d.adjustment.pose_iterations},
+      {prefix + "adjustment.pose_rounds", &d.adjustment.pose_rounds},
+      {prefix + "adjustment.local_iterations", &d.adjustment.local_iterations},
+      {prefix + "map.window_keyframes", &d.map.window_keyframes},
+      {prefix + "map.retained_keyframes", &d.map.retained_keyframes},
+      {prefix + "map.min_depth_m", &d.map.min_depth_m},
+      {prefix + "map.max_depth_m", &d.map.max_depth_m},
+      {prefix + "map.min_found_ratio", &d.map.min_found_ratio},
+      {prefix + "map.min_visible_for_ratio", &d.map.min_visible_for_ratio},
+      {prefix + "map.max_fixed_observations", &d.map.max_fixed_observations},
+      {prefix + "keyframe_interval", &d.keyframe_interval},
+      {prefix + "keyframe_min_matches", &d.keyframe_min_matches},
+      {prefix + "restart_on_loss", &d.restart_on_loss},
+  };
+  fields->insert(fields->end(), odometry.begin(), odometry.end());
+}
+
+void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
+  ObjectTrackOptions& t = o.track;
+  const FieldList objects = {
+      {"objects.origin", &o.origin},
+      {"objects.update", &o.update},
+      {"objects.track.min_features", &t.min_features},
+      {"objects.track.min_landmark_found", &t.min_landmark_found},
+      {"objects.track.relocalise_max_distance", &t.relocalise_max_distance},
+      {"objects.track.relocalise_ratio", &t.relocalise_ratio},
+      {"objects.track.relocalise_min_inliers", &t.relocalise_min_inliers},
+      {"objects.track.relocalise_attempts", &t.relocalise_attempts},
+      {"objects.track.relocalise_pnp.threshold_px", &t.relocalise_pnp.threshold_px},
+      {"objects.track.relocalise_pnp.confidence", &t.relocalise_pnp.confidence},
+      {"objects.track.relocalise_pnp.max_iterations", &t.relocalise_pnp.max_iterations},
+      {"objects.track.relocalise_pnp.seed", &t.relocalise_pnp.seed},
+      {"objects.track.origin.voxel_m", &t.origin.voxel_m},
+      {"objects.track.origin.trim_share", &t.origin.trim_share},
+      {"objects.track.origin.min_seen_extent_m", &t.origin.min_seen_extent_m},
+      {"objects.track.origin.min_side_views", &t.origin.min_side_views},
+      {"objects.track.origin.yaw_step_deg", &t.origin.yaw_step_deg},
+      {"objects.track.origin.core_factor", &t.origin.core_factor},
+      {"objects.track.origin.core_min_radius_m", &t.origin.core_min_radius_m},
+      {"objects.track.origin.floor_clearance_m", &t.origin.floor_clearance_m},
+      {"objects.track.origin.side_tolerance_m", &t.origin.side_tolerance_m},
+  };
+  fields->insert(fields->end(), objects.begin(), objects.end());
+  AddOdometryFields("objects.track.odometry.", t.odometry, fields);
+}
 
 // The one list of configurable fields, by dotted YAML path: reading and printing both use it,
 // so the two can never disagree.
-std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
+FieldList Fields(RunOptions& o) {
   FeatureOptions& f = o.frontend.features;
   StereoMatchOptions& s = o.frontend.stereo;
-  OdometryOptions& d = o.odometry;
   LabelTrackerOptions& t = o.tracking;
-  return {
+  FieldList fields = {
       {"frontend.features.fast_threshold", &f.fast_threshold},
       {"frontend.features.min_fast_threshold", &f.min_fast_threshold},
       {"frontend.features.cell_px", &f.cell_px},
@@ -39,31 +101,9 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"frontend.stereo.uniqueness", &s.uniqueness},
       {"frontend.stereo.sigma_disparity_px", &s.sigma_disparity_px},
       {"frontend.grid_cell_px", &o.frontend.grid_cell_px},
-      {"odometry.match.radius_px", &d.match.radius_px},
-      {"odometry.match.max_hamming", &d.match.max_hamming},
-      {"odometry.match.ratio", &d.match.ratio},
-      {"odometry.wide_radius_px", &d.wide_radius_px},
-      {"odometry.min_matches_narrow", &d.min_matches_narrow},
-      {"odometry.min_inliers", &d.min_inliers},
-      {"odometry.pnp.threshold_px", &d.pnp.threshold_px},
-      {"odometry.pnp.confidence", &d.pnp.confidence},
-      {"odometry.pnp.max_iterations", &d.pnp.max_iterations},
-      {"odometry.pnp.seed", &d.pnp.seed},
-      {"odometry.adjustment.pixel_sigma_px", &d.adjustment.pixel_sigma_px},
-      {"odometry.adjustment.chi2_stereo", &d.adjustment.chi2_stereo},
-      {"odometry.adjustment.chi2_mono", &d.adjustment.chi2_mono},
-      {"odometry.adjustment.pose_iterations", &d.adjustment.pose_iterations},
-      {"odometry.adjustment.pose_rounds", &d.adjustment.pose_rounds},
-      {"odometry.adjustment.local_iterations", &d.adjustment.local_iterations},
-      {"odometry.map.window_keyframes", &d.map.window_keyframes},
-      {"odometry.map.retained_keyframes", &d.map.retained_keyframes},
-      {"odometry.map.min_depth_m", &d.map.min_depth_m},
-      {"odometry.map.max_depth_m", &d.map.max_depth_m},
-      {"odometry.map.min_found_ratio", &d.map.min_found_ratio},
-      {"odometry.map.min_visible_for_ratio", &d.map.min_visible_for_ratio},
-      {"odometry.map.max_fixed_observations", &d.map.max_fixed_observations},
-      {"odometry.keyframe_interval", &d.keyframe_interval},
-      {"odometry.keyframe_min_matches", &d.keyframe_min_matches},
+  };
+  AddOdometryFields("odometry.", o.odometry, &fields);
+  const FieldList tracking = {
       {"tracking.keyframe_interval", &t.keyframe_interval},
       {"tracking.keyframe_min_matches", &t.keyframe_min_matches},
       {"tracking.keyframe_min_interval", &t.keyframe_min_interval},
@@ -126,6 +166,9 @@ std::vector<std::pair<std::string, FieldRef>> Fields(RunOptions& o) {
       {"tracking.retire_after_keyframes", &t.retire_after_keyframes},
       {"tracking.ground_band_m", &t.ground_band_m},
   };
+  fields.insert(fields.end(), tracking.begin(), tracking.end());
+  AddObjectFields(o.objects, &fields);
+  return fields;
 }
 
 std::string Where(const std::filesystem::path& path, const YAML::Mark& mark) {
@@ -161,7 +204,13 @@ void Flatten(const std::filesystem::path& path, const YAML::Node& node, const st
 template <typename T>
 void Assign(const std::filesystem::path& path, const std::string& key, const YAML::Node& node,
             T* field) {
-  if constexpr (std::is_same_v<T, std::vector<double>>) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (!node.IsScalar()) {
+      throw InputError(Where(path, node.Mark()) + ": key '" + key + "': expected a name");
+    }
+    *field = node.Scalar();
+    return;
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
     if (!node.IsSequence()) {
       throw InputError(Where(path, node.Mark()) + ": key '" + key +
                        "': expected a list of numbers [a, b, ...]");
@@ -202,7 +251,9 @@ void EmitJson(const nlohmann::ordered_json& json, YAML::Emitter* out) {
     return;
   }
   if (!json.is_object()) {
-    if (json.is_number_float()) {
+    if (json.is_string()) {
+      *out << json.get<std::string>();
+    } else if (json.is_number_float()) {
       *out << json.get<double>();
     } else {
       *out << json.get<long long>();
@@ -223,6 +274,7 @@ std::string RunOptions::Check() const {
   if (std::string e = frontend.Check(); !e.empty()) return "frontend." + e;
   if (std::string e = odometry.Check(); !e.empty()) return "odometry." + e;
   if (std::string e = tracking.Check(); !e.empty()) return "tracking." + e;
+  if (std::string e = objects.Check(); !e.empty()) return "objects." + e;
   return "";
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "mmvo/conversion/object_tracker.h"
 #include "mmvo/frontend/stereo_frame.h"
 #include "mmvo/odometry/stereo_odometry.h"
 #include "mmvo/tracking/label_tracker.h"
@@ -18,6 +19,7 @@ struct RunOptions {
   FrontendOptions frontend;      // corners, descriptors, stereo matching
   OdometryOptions odometry;      // the robot's odometry: matching, key frames, bundle adjustment
   LabelTrackerOptions tracking;  // motion labels (multi mode): key frames, segmentation, votes
+  ObjectTrackerOptions objects;  // every object's odometry and body frame (multi mode)
   std::string Check() const;     // empty when valid
 };
 

@@ -50,6 +50,25 @@ TEST(RunOptions, ListsOfNumbersReadAndPrint) {
   EXPECT_EQ(RunOptionsJson(options)["tracking"]["vote"]["weights"][1], 0.5);
 }
 
+TEST(RunOptions, NamesReadAndPrint) {
+  RunOptions options;
+  LoadRunOptions(WriteFile("mmvo_names.yaml",
+                           "objects:\n  origin: surface_centroid\n  update: online\n  track:\n"
+                           "    odometry:\n      min_inliers: 9\n"),
+                 &options);
+  EXPECT_EQ(options.objects.origin, "surface_centroid");
+  EXPECT_EQ(options.objects.update, "online");
+  EXPECT_EQ(options.objects.track.odometry.min_inliers, 9);
+  EXPECT_EQ(options.odometry.min_inliers, RunOptions{}.odometry.min_inliers) << "the robot's";
+  EXPECT_THAT(RunOptionsYaml(options), ::testing::HasSubstr("origin: surface_centroid"));
+  EXPECT_EQ(RunOptionsJson(options)["objects"]["update"], "online");
+  EXPECT_THAT(LoadError("objects:\n  origin: middle\n"),
+              ::testing::HasSubstr(":2:3: key 'objects.origin': invalid options: objects.origin "
+                                   "must be box_centre or surface_centroid"));
+  EXPECT_THAT(LoadError("objects:\n  origin: [a]\n"),
+              ::testing::HasSubstr(":2:11: key 'objects.origin': expected a name"));
+}
+
 TEST(RunOptions, PartialFileKeepsTheDefaults) {
   RunOptions options;
   LoadRunOptions(WriteFile("mmvo_partial.yaml", "odometry:\n  keyframe_interval: 3\n"), &options);

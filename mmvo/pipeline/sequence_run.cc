@@ -5,8 +5,10 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
+#include "mmvo/conversion/object_tracker.h"
 #include "mmvo/io/atomic_dir.h"
 #include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
@@ -69,14 +71,21 @@ class Labeller {
     };
     std::optional<GroundPlane> ground;
     if (world_from_ref) {
-      const Pose3 world_from_cam = *world_from_ref * odometry.PredictedRefFromCam();
-      ground = GroundPlane{world_from_cam.rotation().row(2).transpose(),
-                           world_from_cam.translation().z()};
+      ground = FloorInCamera(*world_from_ref * odometry.PredictedRefFromCam());
     }
     FrameLabels labels = tracker_->Process(frame, prediction, ground);
     AddTimes(labels.timings, times);
     *keyframes += labels.keyframe;
     return labels;
+  }
+  // The object labels still alive (multi mode).
+  std::set<int> LiveObjects() const {
+    std::set<int> live;
+    if (!tracker_) return live;
+    for (int label : tracker_->registry().Live()) {
+      if (label != LabelRegistry::kStatic) live.insert(label);
+    }
+    return live;
   }
   // The confirmed labels: the ones a frame showed.
   std::map<int, LabelStats> Stats() const {
@@ -91,6 +100,37 @@ class Labeller {
  private:
   std::unique_ptr<LabelTracker> tracker_;
 };
+
+// objects/<label>.tum as the options say, and every variant (origin method, offline or online)
+// under object_variants/<method>_<update>/ for comparison.
+void WriteObjects(const ObjectTracker& objects, const std::filesystem::path& folder) {
+  for (const auto& [label, trajectory] : objects.Trajectories()) {
+    WriteTum(folder / "objects" / (std::to_string(label) + ".tum"), trajectory);
+  }
+  for (OriginMethod method : {OriginMethod::kBoxCentre, OriginMethod::kSurfaceCentroid}) {
+    for (bool online : {false, true}) {
+      const std::filesystem::path variant =
+          folder / "object_variants" /
+          (OriginMethodName(method) + (online ? "_online" : "_offline"));
+      std::filesystem::create_directories(variant);
+      for (const auto& [label, trajectory] : objects.Trajectories(method, online)) {
+        WriteTum(variant / (std::to_string(label) + ".tum"), trajectory);
+      }
+    }
+  }
+}
+
+std::map<int, ObjectSummary> ObjectSummaries(const ObjectTracker& objects) {
+  std::map<int, ObjectSummary> out;
+  for (const auto& [label, track] : objects.tracks()) {
+    ObjectSummary& o = out[label];
+    o.stats = track->stats();
+    if (o.stats.segments > 0) {
+      o.box = track->FinalShape(o.stats.segments - 1, OriginMethod::kBoxCentre);
+    }
+  }
+  return out;
+}
 
 // The output replaces what is there on success, so it must not be the dataset (or hold it),
 // nor any folder that is not an earlier estimate.
@@ -163,6 +203,21 @@ nlohmann::json RunSummary::Json(const RunOptions& options,
                                                {"points", s.points},
                                                {"retired", s.retired}};
     }
+    json["objects"] = nlohmann::json::object();
+    for (const auto& [label, o] : objects) {
+      const ObjectTrackStats& s = o.stats;
+      json["objects"][std::to_string(label)] = {
+          {"first_frame", s.first_frame},
+          {"last_frame", s.last_frame},
+          {"tracked_frames", s.tracked},
+          {"gap_frames", s.gaps},
+          {"relocalisations", s.relocalisations},
+          {"segments", s.segments},
+          {"ms", s.ms},
+          {"box_extent_m", {o.box.extent_m.x(), o.box.extent_m.y(), o.box.extent_m.z()}},
+          {"box_extent_seen", {o.box.seen_x, o.box.seen_y}},
+          {"box_points", o.box.points}};
+    }
   }
   json["tracking_losses"] = nlohmann::json::array();
   for (const TrackingLoss& loss : losses) {
@@ -188,6 +243,8 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   const StereoFrontend frontend(sequence.rig(), options.frontend);
   StereoOdometry odometry(sequence.rig(), options.odometry);
   Labeller labeller(sequence.rig(), options, request.mode);
+  std::optional<ObjectTracker> objects;
+  if (request.mode == RunMode::kMulti) objects.emplace(sequence.rig(), options.objects);
   const Pose3 world_from_ref = sequence.start_pose().value_or(Pose3::Identity());
   RunSummary summary;
   summary.mode = request.mode;
@@ -215,7 +272,15 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
         double(std::count(labels.labels.begin(), labels.labels.end(), LabelRegistry::kNoLabel)) /
         frames;
     ref_from_cam.push_back(track.ref_from_cam);
-    cam0.push_back({frame.time_s, world_from_ref * track.ref_from_cam});
+    const Pose3 world_from_cam = world_from_ref * track.ref_from_cam;
+    cam0.push_back({frame.time_s, world_from_cam});
+    if (objects) {
+      const auto objects_start = std::chrono::steady_clock::now();
+      const std::optional<GroundPlane> floor =
+          sequence.start_pose() ? std::optional(FloorInCamera(world_from_cam)) : std::nullopt;
+      objects->Process(frame, labels.labels, labeller.LiveObjects(), world_from_cam, floor);
+      summary.times.total_ms["objects"] += MsSince(objects_start);
+    }
     if (request.write) {
       WriteLabels(LabelPath(folder->staging(), i), Labelled(frame, labels.labels));
     }
@@ -224,8 +289,10 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   summary.frames = frames;
   summary.times.frames = frames;
   summary.labels = labeller.Stats();
+  if (objects) summary.objects = ObjectSummaries(*objects);
   if (request.write) {
     WriteTum(folder->staging() / "cam0.tum", cam0);
+    if (objects) WriteObjects(*objects, folder->staging());
     WriteTextFile(folder->staging() / "run.json",
                   summary.Json(options, sequence.folder()).dump(2) + "\n");
     folder->Commit();

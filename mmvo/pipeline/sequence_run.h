@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "mmvo/conversion/object_track.h"
 #include "mmvo/pipeline/run_options.h"
 #include "mmvo/pipeline/stereo_sequence.h"
 #include "mmvo/tracking/label_registry.h"
@@ -33,11 +34,17 @@ struct TrackingLoss {
 
 // Milliseconds per stage summed over the frames processed; the stage names are those of
 // run.json and `mmvo bench run`: read, detect, describe, stereo, match, pnp, pose, keyframe, and
-// in multi mode label_match, segmentation, vote and association.
+// in multi mode label_match, segmentation, vote, association and objects.
 struct StageTimes {
   std::map<std::string, double> total_ms;
   int frames = 0;
   double ProcessingMs() const;  // all stages but reading the images
+};
+
+// One object label's odometry over the run (multi mode).
+struct ObjectSummary {
+  ObjectTrackStats stats;
+  ObjectShape box;  // the box_centre body frame of its last segment, from all its points
 };
 
 struct RunSummary {
@@ -48,8 +55,9 @@ struct RunSummary {
   std::vector<TrackingLoss> losses;
   StageTimes times;
   double mean_features = 0, mean_stereo = 0, mean_inliers = 0;
-  double mean_unlabelled = 0;        // features per frame without a label (multi mode)
-  std::map<int, LabelStats> labels;  // per motion label (multi mode)
+  double mean_unlabelled = 0;            // features per frame without a label (multi mode)
+  std::map<int, LabelStats> labels;      // per motion label (multi mode)
+  std::map<int, ObjectSummary> objects;  // per object label with an odometry (multi mode)
   nlohmann::json Json(const RunOptions& options, const std::filesystem::path& dataset) const;
 };
 

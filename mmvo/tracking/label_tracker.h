@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "mmvo/frontend/descriptor_matcher.h"
+#include "mmvo/geometry/ground_plane.h"
 #include "mmvo/segmentation/permutation_segmenter.h"
 #include "mmvo/tracking/cluster_association.h"
 #include "mmvo/tracking/knn_labels.h"
@@ -82,14 +83,6 @@ struct LabelTrackerOptions {
 // being labelled (to = motion * from): its odometry's pose of the earlier frame and its
 // constant-velocity prediction of this one. Empty (std::nullopt) where it has none.
 using StaticPrediction = std::function<std::optional<Pose3>(int earlier_frame)>;
-
-// The floor in the frame's camera: a point p's height above it is up.dot(p) + offset (world
-// z = 0 under the robot's predicted pose of the frame).
-struct GroundPlane {
-  Vec3 up = Vec3::Zero();  // the world's up axis in the camera [unit]
-  double offset = 0;       // the camera's height above the floor [m]
-  double Height(const Vec3& p) const { return up.dot(p) + offset; }
-};
 
 struct TrackerTimings {
   double match_ms = 0;         // descriptor matching to the key frames

@@ -51,6 +51,7 @@ struct EvalFlags {
   std::string estimate;
   std::string json;
   std::string report;
+  std::string objects = "objects";
   std::vector<std::string> table;
 };
 
@@ -100,7 +101,9 @@ int RunEval(const EvalFlags& f) {
   if (f.dataset.empty() || f.estimate.empty()) {
     throw std::invalid_argument("mmvo eval needs DATASET and ESTIMATE (or --table RUN...)");
   }
-  const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate);
+  mmvo::EvaluationOptions options;
+  options.objects = f.objects;
+  const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate, options);
   std::printf("%s", evaluation.Table().c_str());
   if (!f.json.empty()) mmvo::WriteTextFile(f.json, evaluation.Json());
   if (!f.report.empty()) {
@@ -234,6 +237,10 @@ void CommandTable::AddEval(CLI::App& app) {
   cmd->add_option("--report", f.report,
                   "also write a self-contained HTML page DIR/index.html: the table, a top-down\n"
                   "plot of ground truth and estimate, error over time, labelled left images");
+  cmd->add_option("--objects", f.objects,
+                  "the estimate's folder of object trajectories to judge, e.g.\n"
+                  "object_variants/surface_centroid_online (default: objects)")
+      ->capture_default_str();
   runners_.emplace_back(cmd, [&f] { return RunEval(f); });
 }
 

@@ -1,0 +1,235 @@
+#include "mmvo/conversion/object_track.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "mmvo/io/check_options.h"
+#include "mmvo/io/stopwatch.h"
+
+namespace mmvo {
+namespace {
+
+// The turn of the body axes (right-multiplied) that brings world_R closest to previous_R: for a
+// box, a quarter turn about its up axis (its symmetry: the fitted heading is known up to one);
+// for the surface centroid, whose axes are arbitrary, any rotation.
+Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previous_R) {
+  if (method == OriginMethod::kSurfaceCentroid) return world_R.transpose() * previous_R;
+  Mat3 best = Mat3::Identity();
+  double best_angle = INFINITY;
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    const Mat3 turn = AxisAngle(Vec3::UnitZ(), quarter * M_PI / 2);
+    const double angle = RotationAngle(previous_R.transpose() * world_R * turn);
+    if (angle < best_angle) best_angle = angle, best = turn;
+  }
+  return best;
+}
+
+}  // namespace
+
+OdometryOptions ObjectOdometryDefaults() {
+  OdometryOptions o;
+  o.min_matches_narrow = 20;    // the wide search when even a body's few points are not found
+  o.min_inliers = 8;            // a body far away shows ten or so stereo points
+  o.keyframe_min_matches = 40;  // a key frame when its points thin out, not at every frame
+  o.restart_on_loss = 0;        // the body's map stays, to track on from where its points
+                                // find it again (no guessed pose after a gap)
+  return o;
+}
+
+std::string ObjectTrackOptions::Check() const {
+  if (std::string e = odometry.Check(); !e.empty()) return "odometry: " + e;
+  if (std::string e = origin.Check(); !e.empty()) return "origin: " + e;
+  if (std::string e = relocalise_pnp.Check(); !e.empty()) return "relocalise_pnp: " + e;
+  if (min_features < odometry.min_inliers) return "min_features must be >= odometry.min_inliers";
+  if (min_landmark_found < 1) return "min_landmark_found must be >= 1";
+  if (relocalise_max_distance < 0 || relocalise_max_distance > 256) {
+    return "relocalise_max_distance must be in [0, 256]";
+  }
+  if (!(relocalise_ratio > 0 && relocalise_ratio <= 1)) return "relocalise_ratio must be in (0, 1]";
+  if (relocalise_min_inliers < 4) return "relocalise_min_inliers must be >= 4";
+  if (relocalise_attempts < 1) return "relocalise_attempts must be >= 1";
+  return "";
+}
+
+ObjectTrack::ObjectTrack(const StereoRig& rig, const ObjectTrackOptions& options)
+    : rig_(rig), options_(options) {
+  CheckOptions(options, "object track options");
+}
+
+void ObjectTrack::StartSegment(const std::optional<GroundPlane>& floor_in_cam) {
+  Segment segment;
+  segment.odometry = std::make_unique<StereoOdometry>(rig_, options_.odometry);
+  segment.floor_ref = floor_in_cam;  // the reference frame is this frame's camera
+  segments_.push_back(std::move(segment));
+  ++stats_.segments;
+  failed_attempts_ = 0;
+}
+
+std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
+                                             const std::vector<uint8_t>& usable) {
+  const Segment& segment = segments_.back();
+  std::vector<Vec3> points;
+  std::vector<Vec2> pixels;
+  for (size_t f = 0; f < frame.features.size(); ++f) {
+    if (!usable[f]) continue;
+    int best = 257, second = 257;
+    const Landmark* match = nullptr;
+    for (const auto& [id, landmark] : segment.landmarks) {
+      const int d = HammingDistance(frame.features[f].descriptor, landmark.descriptor);
+      if (d < best) {
+        second = best, best = d, match = &landmark;
+      } else if (d < second) {
+        second = d;
+      }
+    }
+    if (!match || best > options_.relocalise_max_distance) continue;
+    if (second <= 256 && best >= options_.relocalise_ratio * second) continue;
+    points.push_back(match->position_ref);
+    pixels.push_back(frame.features[f].pixel);
+  }
+  if (int(points.size()) < options_.relocalise_min_inliers) return std::nullopt;
+  const PnpResult pnp = SolvePnpUsac(points, pixels, rig_.left, options_.relocalise_pnp);
+  if (!pnp.ok || int(pnp.inliers.size()) < options_.relocalise_min_inliers) return std::nullopt;
+  return pnp.cam_from_ref.inverse();
+}
+
+std::vector<Vec3> ObjectTrack::Points(const Segment& segment) const {
+  std::vector<Vec3> points;
+  points.reserve(segment.landmarks.size());
+  for (const auto& [id, landmark] : segment.landmarks) points.push_back(landmark.position_ref);
+  return points;
+}
+
+ObjectShape ObjectTrack::Shape(const Segment& segment, OriginMethod method) const {
+  const std::vector<Vec3> points = Points(segment);
+  if (points.empty()) return {};
+  return EstimateOrigin(method, points, segment.viewpoints_ref, segment.floor_ref, options_.origin);
+}
+
+void ObjectTrack::Record(const StereoFrame& frame, const Pose3& ref_from_cam,
+                         const Pose3& world_from_cam, bool keyframe) {
+  Segment& segment = segments_.back();
+  // The map's points as refined so far; a point culled from the map keeps its last position.
+  for (const auto& [id, point] : segment.odometry->map().points()) {
+    if (point.found >= options_.min_landmark_found) {
+      segment.landmarks[id] = {point.position_ref, point.descriptor};
+    }
+  }
+  if (keyframe) {
+    segment.viewpoints_ref.push_back(ref_from_cam.translation());
+    for (OriginMethod m : {OriginMethod::kBoxCentre, OriginMethod::kSurfaceCentroid}) {
+      const ObjectShape shape = Shape(segment, m);
+      if (shape.points > 0) segment.online[int(m)] = shape;
+    }
+  }
+  ObjectPose pose;
+  pose.time_s = frame.time_s;
+  pose.frame = frame.index;
+  pose.segment = int(segments_.size()) - 1;
+  pose.world_from_ref = world_from_cam * ref_from_cam.inverse();
+  for (int m = 0; m < 2; ++m) pose.online[m] = segment.online[m];
+  poses_.push_back(pose);
+  if (stats_.first_frame < 0) stats_.first_frame = frame.index;
+  stats_.last_frame = frame.index;
+  ++stats_.tracked;
+}
+
+bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& usable,
+                        const Pose3& world_from_cam,
+                        const std::optional<GroundPlane>& floor_in_cam) {
+  if (usable.size() != frame.features.size()) {
+    throw std::invalid_argument("ObjectTrack::Track: one usable flag per feature expected");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const bool tracked = [&] {
+    int count = 0;
+    for (uint8_t u : usable) count += u;
+    if (count < options_.min_features) {
+      anchored_ = false;
+      return false;
+    }
+    if (segments_.empty() || (!anchored_ && failed_attempts_ >= options_.relocalise_attempts)) {
+      StartSegment(floor_in_cam);
+    }
+    StereoOdometry& odometry = *segments_.back().odometry;
+    if (!segments_.back().started) {
+      // A new segment: this frame's camera is its reference frame.
+      const TrackResult r = odometry.Track(frame, &usable);
+      segments_.back().started = true;
+      anchored_ = true;
+      Record(frame, r.ref_from_cam, world_from_cam, true);
+      return true;
+    }
+    std::optional<Pose3> found_at;
+    if (!anchored_) {
+      // Found again by its points, then tracked on against the map it had (or a map started
+      // there, where that one does not match).
+      found_at = Relocalise(frame, usable);
+      if (!found_at) {
+        ++failed_attempts_;
+        return false;
+      }
+    }
+    const TrackResult r = odometry.Track(frame, &usable, found_at ? &*found_at : nullptr);
+    if (r.lost || (r.initialised && !found_at)) {
+      // The odometry could not tell this pose: a gap, found again by the body's points; with
+      // none to find it by, the next frame starts a new segment.
+      anchored_ = false;
+      if (segments_.back().landmarks.empty()) failed_attempts_ = options_.relocalise_attempts;
+      return false;
+    }
+    if (found_at) {
+      ++stats_.relocalisations;
+      failed_attempts_ = 0;
+    }
+    anchored_ = true;
+    Record(frame, r.ref_from_cam, world_from_cam, r.keyframe);
+    return true;
+  }();
+  if (!tracked && !segments_.empty()) ++stats_.gaps;
+  stats_.ms += MsSince(start);
+  return tracked;
+}
+
+ObjectShape ObjectTrack::FinalShape(int segment, OriginMethod method) const {
+  return Shape(segments_.at(size_t(segment)), method);
+}
+
+Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
+  std::vector<std::optional<Pose3>> final_ref_from_object;
+  for (size_t s = 0; s < segments_.size(); ++s) {
+    const ObjectShape shape = FinalShape(int(s), method);
+    final_ref_from_object.push_back(shape.points > 0 ? std::optional(shape.ref_from_object)
+                                                     : std::nullopt);
+  }
+  Trajectory trajectory;
+  int last_segment = -1;
+  Mat3 continuation = Mat3::Identity();  // the segment's turn of the body axes
+  for (const ObjectPose& p : poses_) {
+    // No body frame without points: a segment that kept none, or (online) a pose before its
+    // first points.
+    const std::optional<Pose3>& final_frame = final_ref_from_object[size_t(p.segment)];
+    if (!final_frame) continue;
+    const ObjectShape& online_shape = p.online[int(method)];
+    if (online && online_shape.points == 0) continue;
+    Pose3 world_from_object =
+        p.world_from_ref * (online ? online_shape.ref_from_object : *final_frame);
+    // Each segment has body axes of its own: turn them to continue the orientation the body
+    // had last (it is assumed not to have turned in the gap); online, a box's heading may also
+    // jump by a quarter turn from one fit to the next.
+    const bool new_segment = p.segment != last_segment;
+    if (!trajectory.empty() && (new_segment || online)) {
+      continuation =
+          ContinuedAxes(method, world_from_object.linear(), trajectory.back().pose.linear());
+    } else if (new_segment) {
+      continuation = Mat3::Identity();
+    }
+    world_from_object.linear() = world_from_object.linear() * continuation;
+    trajectory.push_back({p.time_s, world_from_object});
+    last_segment = p.segment;
+  }
+  return trajectory;
+}
+
+}  // namespace mmvo

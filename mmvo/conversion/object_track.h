@@ -1,0 +1,106 @@
+// The odometry of one moving object (one motion label): a StereoOdometry on the label's
+// features tracks the camera against the body's reference frame (the camera where the body was
+// first tracked), the points it keeps become the body's points in that frame, and
+// object_origin.h turns them into the body frame. A frame with too few features of the label,
+// or where tracking fails, is a gap: no pose is guessed. After a gap the body is found again
+// by matching the frame's features to its points (relocalisation); when that keeps failing
+// the track starts a new segment, with a reference frame of its own.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mmvo/conversion/object_origin.h"
+#include "mmvo/io/trajectory.h"
+#include "mmvo/odometry/stereo_odometry.h"
+
+namespace mmvo {
+
+// The robot's odometry options suit thousands of points; a body shows tens to hundreds.
+OdometryOptions ObjectOdometryDefaults();
+
+struct ObjectTrackOptions {
+  OdometryOptions odometry = ObjectOdometryDefaults();
+  int min_features = 10;             // a frame with fewer features of the label is a gap
+  int min_landmark_found = 3;        // a map point is one of the body's points once it was a pose
+                                     // inlier in this many frames (the others may be mislabelled)
+  int relocalise_max_distance = 50;  // descriptor match to the body's points [bits]
+  double relocalise_ratio = 0.8;     // best distance below this share of the second best
+  int relocalise_min_inliers = 6;    // PnP inliers that find the body again
+  int relocalise_attempts = 10;      // failed frames with features before a new segment
+  PnpOptions relocalise_pnp;         // the pose of the frame against the body's points
+  OriginOptions origin;
+  std::string Check() const;  // empty when valid
+};
+
+// One frame tracked: where the body's reference frame was, and the body frame each method
+// gave from the points known then (the online origins).
+struct ObjectPose {
+  double time_s = 0;
+  int frame = 0;
+  int segment = 0;
+  Pose3 world_from_ref = Pose3::Identity();
+  ObjectShape online[2];  // per OriginMethod (no points: none known yet)
+};
+
+struct ObjectTrackStats {
+  int first_frame = -1, last_frame = -1;
+  int tracked = 0;          // frames with a pose
+  int gaps = 0;             // frames of a live label without a pose
+  int relocalisations = 0;  // found again after a gap
+  int segments = 0;
+  double ms = 0;  // time spent on this body [ms]
+};
+
+class ObjectTrack {
+ public:
+  // Throws std::invalid_argument for invalid options.
+  ObjectTrack(const StereoRig& rig, const ObjectTrackOptions& options);
+  // One frame: `usable` flags the label's features (one per frame feature). world_from_cam:
+  // the robot's pose of the frame; floor_in_cam: the floor in its camera, when known. Returns
+  // whether the frame got a pose.
+  bool Track(const StereoFrame& frame, const std::vector<uint8_t>& usable,
+             const Pose3& world_from_cam, const std::optional<GroundPlane>& floor_in_cam);
+  // The body frame of a segment from all the points it gathered.
+  ObjectShape FinalShape(int segment, OriginMethod method) const;
+  // world_from_object per pose: with each pose's online origin, or with its segment's final one;
+  // poses without one (a segment that kept no points; online, before the first) are left out.
+  // A segment's body axes continue the orientation of the pose before it.
+  Trajectory Poses(OriginMethod method, bool online) const;
+  const std::vector<ObjectPose>& poses() const { return poses_; }
+  const ObjectTrackStats& stats() const { return stats_; }
+
+ private:
+  struct Landmark {
+    Vec3 position_ref;
+    Descriptor descriptor;
+  };
+  struct Segment {
+    std::unique_ptr<StereoOdometry> odometry;
+    std::map<int, Landmark> landmarks;  // by map point id
+    std::vector<Vec3> viewpoints_ref;   // camera centres of its key frames
+    std::optional<GroundPlane> floor_ref;
+    bool started = false;   // its first frame fixed its reference frame
+    ObjectShape online[2];  // per OriginMethod, from the points of the last key frame
+  };
+  void StartSegment(const std::optional<GroundPlane>& floor_in_cam);
+  // The camera pose against the segment's points, from the frame's features of the body.
+  std::optional<Pose3> Relocalise(const StereoFrame& frame, const std::vector<uint8_t>& usable);
+  void Record(const StereoFrame& frame, const Pose3& ref_from_cam, const Pose3& world_from_cam,
+              bool keyframe);
+  std::vector<Vec3> Points(const Segment& segment) const;
+  ObjectShape Shape(const Segment& segment, OriginMethod method) const;
+
+  StereoRig rig_;
+  ObjectTrackOptions options_;
+  std::vector<Segment> segments_;
+  bool anchored_ = false;  // the odometry's pose is the body's (no gap since)
+  int failed_attempts_ = 0;
+  std::vector<ObjectPose> poses_;
+  ObjectTrackStats stats_;
+};
+
+}  // namespace mmvo

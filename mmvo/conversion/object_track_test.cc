@@ -1,0 +1,181 @@
+// The per-object odometry on synthetic frames: a corridor (static) and boxes moving in it, seen
+// by a moving stereo camera with exact pixels, labelled by construction.
+#include "mmvo/conversion/object_track.h"
+
+#include <gtest/gtest.h>
+
+#include "mmvo/conversion/object_tracker.h"
+#include "mmvo/odometry/synthetic_frames.h"
+
+namespace mmvo {
+namespace {
+
+using testing::SyntheticWorld;
+
+// Points on the four sides and the top of a box (size along the body's x, y and z; optical
+// convention: y down, so the top is at y = -height/2), centred on the body origin.
+SyntheticWorld MakeBox(const Vec3& size, int per_face, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  std::uniform_int_distribution<uint64_t> bits;
+  SyntheticWorld box;
+  for (int face = 0; face < 5; ++face) {
+    for (int i = 0; i < per_face; ++i) {
+      Vec3 p(u(rng) * size.x(), u(rng) * size.y(), u(rng) * size.z());
+      if (face == 0) p.z() = -size.z() / 2;
+      if (face == 1) p.z() = size.z() / 2;
+      if (face == 2) p.x() = -size.x() / 2;
+      if (face == 3) p.x() = size.x() / 2;
+      if (face == 4) p.y() = -size.y() / 2;
+      box.points_world.push_back(p);
+      box.descriptors.push_back({bits(rng), bits(rng), bits(rng), bits(rng)});
+    }
+  }
+  return box;
+}
+
+SyntheticWorld Moved(const SyntheticWorld& body, const Pose3& world_from_body) {
+  SyntheticWorld moved = body;
+  for (Vec3& p : moved.points_world) p = world_from_body * p;
+  return moved;
+}
+
+// The camera walks down the corridor (world = optical axes at the start, floor at y = 1).
+Pose3 CameraPose(int frame) { return MakePose(Mat3::Identity(), Vec3(0, 0, 0.02 * frame)); }
+
+// A 0.6 x 1.0 x 0.6 box standing on the floor ahead, spinning about the vertical as it recedes,
+// so that every side shows; `side` shifts it across the corridor.
+Pose3 BoxPose(int frame, double side) {
+  return MakePose(AxisAngle(Vec3(0, -1, 0), 0.04 * frame), Vec3(side, 0.5, 3.0 + 0.015 * frame));
+}
+
+struct Scene {
+  StereoFrame frame;
+  std::vector<int> labels;  // 0 corridor, 1 + b for box b
+};
+
+Scene Observe(const SyntheticWorld& corridor, const std::vector<SyntheticWorld>& boxes,
+              const std::vector<double>& sides, int index, const std::set<int>& hidden = {}) {
+  const StereoRig rig;
+  Scene s;
+  s.frame = testing::ObserveWorld(corridor, rig, CameraPose(index), index, 0, 3);
+  s.labels.assign(s.frame.features.size(), 0);
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    if (hidden.count(int(b) + 1)) continue;
+    const StereoFrame box = testing::ObserveWorld(Moved(boxes[b], BoxPose(index, sides[b])), rig,
+                                                  CameraPose(index), index, 0, 5 + uint32_t(b));
+    s.frame.features.insert(s.frame.features.end(), box.features.begin(), box.features.end());
+    s.labels.resize(s.frame.features.size(), int(b) + 1);
+  }
+  s.frame.grid = FeatureGrid(s.frame.features, rig.left.width, rig.left.height, 16);
+  return s;
+}
+
+GroundPlane FloorInCam(int frame) {
+  return GroundPlane{Vec3(0, -1, 0), 1.0}.In(CameraPose(frame).inverse());
+}
+
+// The largest position and rotation error of a trajectory against a box's truth.
+std::pair<double, double> WorstError(const Trajectory& estimate, double side, int first_frame) {
+  double position = 0, rotation = 0;
+  for (size_t k = 0; k < estimate.size(); ++k) {
+    const int frame = int(std::lround(estimate[k].time_s * 30));
+    const Pose3 truth = BoxPose(frame, side);
+    const Pose3 truth0 = BoxPose(first_frame, side), est0 = estimate.front().pose;
+    position = std::max(position, (estimate[k].pose.translation() - truth.translation()).norm());
+    const Mat3 error = truth.linear().transpose() * estimate[k].pose.linear() *
+                       est0.linear().transpose() * truth0.linear();
+    rotation = std::max(rotation, RotationAngle(error));
+  }
+  return {position, rotation};
+}
+
+TEST(ObjectTracker, TwoBoxesGetTheirOwnTrajectoriesAndCentres) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 40, 2),
+                                             MakeBox(Vec3(0.6, 1.0, 0.6), 40, 4)};
+  const std::vector<double> sides = {-0.6, 0.6};
+  ObjectTracker tracker(StereoRig{}, ObjectTrackerOptions{});
+  const int frames = 90;
+  for (int i = 0; i < frames; ++i) {
+    const Scene s = Observe(corridor, boxes, sides, i);
+    tracker.Process(s.frame, s.labels, {1, 2}, CameraPose(i), FloorInCam(i));
+  }
+  const auto trajectories = tracker.Trajectories();
+  ASSERT_EQ(trajectories.size(), 2u);
+  for (int label : {1, 2}) {
+    const Trajectory& t = trajectories.at(label);
+    EXPECT_EQ(int(t.size()), frames) << "label " << label << ": a pose in every frame";
+    // Exact pixels: every side seen over 3.6 rad of spin gives the box centre.
+    const auto [position, rotation] = WorstError(t, sides[size_t(label - 1)], 0);
+    EXPECT_LT(position, 0.02) << "label " << label;
+    EXPECT_LT(rotation, 1e-3) << "label " << label;
+    EXPECT_EQ(tracker.tracks().at(label)->stats().gaps, 0);
+  }
+}
+
+TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  ObjectTrack track(StereoRig{}, ObjectTrackOptions{});
+  std::vector<int> with_pose;
+  for (int i = 0; i < 80; ++i) {
+    const bool hidden = i >= 30 && i < 45;  // behind something for half a second
+    const Scene s = Observe(corridor, boxes, {0.0}, i, hidden ? std::set<int>{1} : std::set<int>{});
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    if (track.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) with_pose.push_back(i);
+  }
+  EXPECT_EQ(track.stats().gaps, 15);
+  EXPECT_EQ(track.stats().relocalisations, 1);
+  EXPECT_EQ(track.stats().segments, 1) << "found again, not started over";
+  EXPECT_EQ(int(with_pose.size()), 65);
+  EXPECT_EQ(
+      std::count_if(with_pose.begin(), with_pose.end(), [](int i) { return i >= 30 && i < 45; }),
+      0);
+  const auto [position, rotation] =
+      WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
+  EXPECT_LT(position, 0.02);
+  EXPECT_LT(rotation, 1e-3);
+}
+
+TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> before = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  const std::vector<SyntheticWorld> after = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 9)};  // new looks
+  ObjectTrackOptions options;
+  options.relocalise_attempts = 3;
+  ObjectTrack track(StereoRig{}, options);
+  for (int i = 0; i < 60; ++i) {
+    const bool hidden = i >= 20 && i < 30;
+    const Scene s = Observe(corridor, i < 30 ? before : after, {0.0}, i,
+                            hidden ? std::set<int>{1} : std::set<int>{});
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+  }
+  EXPECT_EQ(track.stats().segments, 2);
+  EXPECT_EQ(track.stats().relocalisations, 0);
+  EXPECT_EQ(track.stats().gaps, 10 + 3) << "hidden, then three failed attempts";
+  EXPECT_EQ(track.stats().tracked, 60 - 13);
+}
+
+TEST(ObjectTrackOptions, BadValuesAreRejected) {
+  ObjectTrackOptions o;
+  EXPECT_EQ(o.Check(), "");
+  o.min_features = 3;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.relocalise_ratio = 0;
+  EXPECT_NE(o.Check(), "");
+  ObjectTrackerOptions t;
+  t.origin = "middle";
+  EXPECT_NE(t.Check(), "");
+  t = {};
+  t.update = "later";
+  EXPECT_NE(t.Check(), "");
+  EXPECT_THROW(ObjectTracker(StereoRig{}, t), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mmvo

@@ -1,0 +1,50 @@
+// Every moving object's trajectory in the ground frame (the paper's section III-B): one
+// ObjectTrack per object label, started when the label first shows, fed the label's features
+// of each frame while the label lives, and turned into world_from_object by the robot's pose:
+// world_from_object(t) = world_from_cam(t) * cam_from_ref(t) * ref_from_object, with
+// ref_from_object the body frame of object_origin.h. Several trackers may run in one process.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mmvo/conversion/object_track.h"
+#include "mmvo/io/trajectory.h"
+
+namespace mmvo {
+
+struct ObjectTrackerOptions {
+  ObjectTrackOptions track;
+  std::string origin = "box_centre";  // the body frame written to objects/: box_centre or
+                                      // surface_centroid (the paper's)
+  std::string update = "offline";     // offline: every pose with the body frame from all the
+                                      // points of the run; online: each pose with the one known
+                                      // at its frame
+  std::string Check() const;          // empty when valid
+};
+
+class ObjectTracker {
+ public:
+  // Throws std::invalid_argument for invalid options.
+  ObjectTracker(const StereoRig& rig, const ObjectTrackerOptions& options);
+  // One frame: `labels` per feature (>0: an object, 0 static, -1 none); `live`: the object labels
+  // still alive (a retired label's track stops); world_from_cam and floor_in_cam as in
+  // ObjectTrack::Track.
+  void Process(const StereoFrame& frame, const std::vector<int>& labels, const std::set<int>& live,
+               const Pose3& world_from_cam, const std::optional<GroundPlane>& floor_in_cam);
+  // world_from_object per object label, by the options' origin and update.
+  std::map<int, Trajectory> Trajectories() const;
+  std::map<int, Trajectory> Trajectories(OriginMethod method, bool online) const;
+  const std::map<int, std::unique_ptr<ObjectTrack>>& tracks() const { return tracks_; }
+  double total_ms() const;  // time spent on all the bodies [ms]
+
+ private:
+  StereoRig rig_;
+  ObjectTrackerOptions options_;
+  std::map<int, std::unique_ptr<ObjectTrack>> tracks_;
+};
+
+}  // namespace mmvo
