@@ -219,7 +219,8 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
     // had last (it is assumed not to have turned in the gap); online, a box's heading may also
     // jump by a quarter turn from one fit to the next.
     const bool new_segment = p.segment != last_segment;
-    if (!trajectory.empty() && (new_segment || online)) {
+    const bool box_refit = online && method == OriginMethod::kBoxCentre;
+    if (!trajectory.empty() && (new_segment || box_refit)) {
       continuation =
           ContinuedAxes(method, world_from_object.linear(), trajectory.back().pose.linear());
     } else if (new_segment) {

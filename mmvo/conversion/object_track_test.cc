@@ -111,6 +111,15 @@ TEST(ObjectTracker, TwoBoxesGetTheirOwnTrajectoriesAndCentres) {
     EXPECT_LT(position, 0.02) << "label " << label;
     EXPECT_LT(rotation, 1e-3) << "label " << label;
     EXPECT_EQ(tracker.tracks().at(label)->stats().gaps, 0);
+    // Every body frame turns with the box (online: from the first pose with points on).
+    for (OriginMethod method : {OriginMethod::kBoxCentre, OriginMethod::kSurfaceCentroid}) {
+      for (bool online : {false, true}) {
+        const Trajectory variant = tracker.Trajectories(method, online).at(label);
+        const int first = int(std::lround(variant.front().time_s * 30));
+        EXPECT_LT(WorstError(variant, sides[size_t(label - 1)], first).second, 1e-3)
+            << OriginMethodName(method) << (online ? " online" : " offline");
+      }
+    }
   }
 }
 

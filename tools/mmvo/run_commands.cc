@@ -24,14 +24,16 @@ CLI::App* AddRunCommand(CLI::App& app, RunFlags& f) {
       "run",
       "Run the visual odometry on a KITTI-odometry style stereo folder (image_0/, image_1/,\n"
       "calib.txt, times.txt, optional start_pose.tum; nothing under gt/ is read) and write an\n"
-      "estimate folder: cam0.tum, objects/, labels/%06d.txt, run.json (config, ms per stage,\n"
-      "tracking losses). Written atomically: on failure nothing appears under the output name.");
+      "estimate folder: cam0.tum, objects/<label>.tum and object_variants/ (mode multi),\n"
+      "labels/%06d.txt, run.json (config, ms per stage, tracking losses). Written atomically:\n"
+      "on failure nothing appears under the output name.");
   cmd->add_option("dataset", f.dataset, "stereo folder (for example written by mmvo simulate)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("-o,--output", f.output, "estimate folder to write (replaced on success)");
   cmd->add_option("--mode", f.mode,
-                  "multi: the paper's method, a motion label for every feature (-1 = none) and\n"
-                  "the robot's odometry on the static world (docs/tracking.md); classic: one\n"
+                  "multi: the paper's method, a motion label for every feature (-1 = none), the\n"
+                  "robot's odometry on the static world (docs/tracking.md) and one odometry per\n"
+                  "mover, written to objects/ in the ground frame (docs/objects.md); classic: one\n"
                   "stereo VO for the whole image, every feature labelled static (the paper's\n"
                   "'traditional' baseline)")
       ->capture_default_str()
