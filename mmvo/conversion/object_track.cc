@@ -1,5 +1,6 @@
 #include "mmvo/conversion/object_track.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -71,6 +72,7 @@ std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
   const Segment& segment = segments_.back();
   std::vector<Vec3> points;
   std::vector<Vec2> pixels;
+  std::vector<PoseObservation> observations;
   for (size_t f = 0; f < frame.features.size(); ++f) {
     if (!usable[f]) continue;
     int best = 257, second = 257;
@@ -87,11 +89,20 @@ std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
     if (second <= 256 && best >= options_.relocalise_ratio * second) continue;
     points.push_back(match->position_ref);
     pixels.push_back(frame.features[f].pixel);
+    observations.push_back(
+        {match->position_ref, {frame.features[f].pixel, frame.features[f].u_right}});
   }
   if (int(points.size()) < options_.relocalise_min_inliers) return std::nullopt;
   const PnpResult pnp = SolvePnpUsac(points, pixels, rig_.left, options_.relocalise_pnp);
   if (!pnp.ok || int(pnp.inliers.size()) < options_.relocalise_min_inliers) return std::nullopt;
-  return pnp.cam_from_ref.inverse();
+  // The stereo depth of the matches refines the pose that PnP found from pixels alone.
+  Pose3 cam_from_ref = pnp.cam_from_ref;
+  const std::vector<bool> inlier =
+      OptimizePose(rig_, observations, options_.odometry.adjustment, &cam_from_ref);
+  if (std::count(inlier.begin(), inlier.end(), true) < options_.relocalise_min_inliers) {
+    return std::nullopt;
+  }
+  return cam_from_ref.inverse();
 }
 
 std::vector<Vec3> ObjectTrack::Points(const Segment& segment) const {

@@ -19,13 +19,13 @@ Trajectory ReadRequired(const fs::path& path, const char* what) {
   return ReadTum(path);
 }
 
-std::string ScenarioName(const fs::path& dataset) {
-  std::ifstream in(dataset / "meta.json");
+// A string key of a JSON file, or "" when the file, the key or its type is missing: the
+// dataset's meta.json names its scenario, the estimate's run.json its mode.
+std::string StringKey(const fs::path& file, const char* key) {
+  std::ifstream in(file);
   if (!in) return "";
-  const nlohmann::json meta = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return meta.is_object() && meta.contains("scenario") && meta["scenario"].is_string()
-             ? meta["scenario"].get<std::string>()
-             : "";
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
 }
 
 // Ground-truth mover trajectories by id, from gt/objects/<id>.tum.
@@ -76,7 +76,8 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
   Evaluation e;
   e.dataset = dataset.string();
   e.estimate = estimate.string();
-  e.scenario = ScenarioName(dataset);
+  e.scenario = StringKey(dataset / "meta.json", "scenario");
+  e.mode = StringKey(estimate / "run.json", "mode");
   const Trajectory truth = ReadRequired(dataset / "gt" / "cam0.tum", "ground truth of the robot");
   const EstimateFolder folder = ReadEstimateFolder(estimate, options.objects);
   if (!fs::exists(estimate / "cam0.tum")) {

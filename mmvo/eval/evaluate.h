@@ -32,6 +32,7 @@ struct Evaluation {
   std::string dataset;   // folder evaluated
   std::string estimate;  // estimate folder
   std::string scenario;  // scenario name from the dataset's meta.json, if present
+  std::string mode;      // the estimate's run.json mode (multi, classic), if present
   TrajectoryMetrics robot;
   std::vector<ObjectEvaluation> objects;  // one per ground-truth mover, by id
   // Empty when the segmentation was not evaluated: no labelled feature fell on a frame with

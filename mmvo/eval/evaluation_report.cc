@@ -140,6 +140,7 @@ std::string Evaluation::Json() const {
   j["dataset"] = dataset;
   j["estimate"] = estimate;
   j["scenario"] = scenario;
+  j["mode"] = mode;
   j["frames"] = frames;
   j["frames_with_labels"] = frames_with_labels;
   nlohmann::json& r = j["robot"];

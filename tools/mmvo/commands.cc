@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "mmvo/eval/evaluate.h"
+#include "mmvo/eval/paper_table.h"
 #include "mmvo/eval/report.h"
 #include "mmvo/io/text_file.h"
 #include "sim/dataset/render_bench.h"
@@ -53,6 +54,8 @@ struct EvalFlags {
   std::string report;
   std::string objects = "objects";
   std::vector<std::string> table;
+  std::vector<std::string> paper;
+  std::string markdown;
 };
 
 }  // namespace
@@ -93,6 +96,14 @@ int RunSimulate(const SimulateFlags& f) {
 }
 
 int RunEval(const EvalFlags& f) {
+  if (!f.paper.empty()) {
+    const mmvo::PaperTable table =
+        mmvo::MakePaperTable(std::vector<std::filesystem::path>(f.paper.begin(), f.paper.end()));
+    std::printf("%s", table.markdown.c_str());
+    if (!f.markdown.empty()) mmvo::WriteTextFile(f.markdown, table.markdown);
+    if (!f.json.empty()) mmvo::WriteTextFile(f.json, table.json.dump(2) + "\n");
+    return 0;
+  }
   if (!f.table.empty()) {
     std::vector<std::filesystem::path> runs(f.table.begin(), f.table.end());
     std::printf("%s", mmvo::CombinedTable(runs).c_str());
@@ -231,9 +242,15 @@ void CommandTable::AddEval(CLI::App& app) {
                   "instead: print one Table-I style table for several runs, each a --json file\n"
                   "or a --report folder")
       ->check(CLI::ExistingPath);
+  cmd->add_option("--paper", f.paper,
+                  "instead: the paper's Table I from --json files of runs (a sequence in one\n"
+                  "mode each), ours beside the paper's figures, as Markdown (docs/table1.md)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--markdown", f.markdown, "with --paper: also write the Markdown to this file");
   cmd->add_option("--json", f.json,
                   "also write the figures to this JSON file: robot.{...}, objects[].{...},\n"
-                  "segmentation.{...} (every key is listed in docs/metrics.md)");
+                  "segmentation.{...} (every key is listed in docs/metrics.md); with --paper,\n"
+                  "the table's JSON");
   cmd->add_option("--report", f.report,
                   "also write a self-contained HTML page DIR/index.html: the table, a top-down\n"
                   "plot of ground truth and estimate, error over time, labelled left images");
