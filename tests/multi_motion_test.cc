@@ -1,8 +1,9 @@
 // Multi-motion VO end to end: simulate a scenario with movers, run `mmvo run`'s library code in
 // mode multi on the written folder, and judge it with `mmvo eval`'s. Gate (label gate): a box
-// crossing the view, and the start of sequence III (a box walking ahead of the robot, the case
-// classic VO fails on). The bounds are those of the multi-motion acceptance (docs/tracking.md)
-// at the lengths the gate affords.
+// crossing the view, the start of sequence III (a box walking ahead of the robot, the case
+// classic VO fails on) and the start of sequence V (two boxes: the objects' trajectories). The
+// bounds are those of the multi-motion acceptance (docs/tracking.md, docs/objects.md) at the
+// lengths the gate affords, except where a test says it guards today's figure.
 #include <gtest/gtest.h>
 
 #include "tests/simulate_run_evaluate.h"
@@ -68,6 +69,63 @@ TEST(Gate, StartOfSequenceThree) {
   b.max_misclassification = 0.035;
   b.max_false_objects = 0;
   ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq3_l_shaped_one_box.yaml", 450), b);
+}
+
+struct ObjectBounds {
+  double max_position_m = 0.08;         // origin against the box centre
+  double max_offset_position_m = 0.05;  // after the best body-frame offset
+  double max_rotation_deg = 1.5;
+  double min_coverage_after_detection = 0.9;
+};
+
+void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
+  for (const ObjectEvaluation& o : e.objects) {
+    if (o.gt_id != gt_id) continue;
+    ASSERT_GE(o.label, 0) << "mover " << gt_id << " missed";
+    const ObjectMetrics& m = o.metrics;
+    const std::string who = "mover " + std::to_string(gt_id) + ": ";
+    EXPECT_LE(m.rmse_position_m, b.max_position_m)
+        << who << "position RMSE " << m.rmse_position_m << " m exceeds " << b.max_position_m
+        << " m by " << m.rmse_position_m - b.max_position_m << " m";
+    EXPECT_LE(m.rmse_position_offset_m, b.max_offset_position_m)
+        << who << "offset position RMSE " << m.rmse_position_offset_m << " m exceeds "
+        << b.max_offset_position_m << " m by " << m.rmse_position_offset_m - b.max_offset_position_m
+        << " m";
+    EXPECT_LE(m.rmse_rotation_deg, b.max_rotation_deg)
+        << who << "rotation RMSE " << m.rmse_rotation_deg << " deg exceeds " << b.max_rotation_deg
+        << " deg by " << m.rmse_rotation_deg - b.max_rotation_deg << " deg";
+    EXPECT_GE(m.coverage_after_detection, b.min_coverage_after_detection)
+        << who << "coverage after detection " << 100 * m.coverage_after_detection << " % is below "
+        << 100 * b.min_coverage_after_detection << " %";
+    return;
+  }
+  ADD_FAILURE() << "no mover " << gt_id << " in the ground truth";
+}
+
+// The first 10 s of sequence V: the box rotating in place (mover 2) 6 m ahead, the box on the
+// square track (mover 1) receding at 6.7-7.6 m, then crossing. The robot's and the
+// segmentation's bounds are the acceptance's. Of the objects' acceptance (issue 16: 0.08 m,
+// 0.05 m, 1.5 deg, 90 %), only the spinner's position and coverage are met on this stretch;
+// the other bounds guard today's figures (spinner: offset 0.050 m, rotation 7.7 deg; runner:
+// position 0.147 m, offset 0.112 m, rotation 36 deg, coverage after detection 83 %) against
+// regression, and move towards the acceptance as the method improves. The runner is detected
+// after 126 frames (issue 15's bound is 30: it recedes along the optical axis until frame 75,
+// docs/tracking.md); the detection bound here guards that figure too.
+TEST(Gate, ObjectsOfSequenceFive) {
+  const Evaluation e = SimulateRunEvaluate("scenarios/paper/seq5_forward_back_two_boxes.yaml", 300);
+  Bounds b;
+  b.max_frames_to_detect = 150;
+  ExpectWithinBounds(e, b);
+  ObjectBounds spinner;
+  spinner.max_offset_position_m = 0.06;
+  spinner.max_rotation_deg = 9;
+  ExpectObjectWithin(e, 2, spinner);
+  ObjectBounds runner;
+  runner.max_position_m = 0.2;
+  runner.max_offset_position_m = 0.14;
+  runner.max_rotation_deg = 45;
+  runner.min_coverage_after_detection = 0.75;
+  ExpectObjectWithin(e, 1, runner);
 }
 
 }  // namespace
