@@ -9,12 +9,14 @@
 namespace mmvo {
 namespace {
 
-// The q-quantile (0..1) of the values, by partial sort of a copy.
-double Quantile(std::vector<double> values, double q) {
+// The q-quantile (0..1) of `values`, reordering them partly (nth_element).
+double QuantileInPlace(std::vector<double>& values, double q) {
   const size_t k = std::min(values.size() - 1, size_t(q * double(values.size() - 1) + 0.5));
   std::nth_element(values.begin(), values.begin() + long(k), values.end());
   return values[k];
 }
+
+double Quantile(std::vector<double> values, double q) { return QuantileInPlace(values, q); }
 
 struct Span {
   double lo = 0, hi = 0;
@@ -22,8 +24,10 @@ struct Span {
   double Centre() const { return 0.5 * (lo + hi); }
 };
 
-Span Trimmed(const std::vector<double>& values, double trim) {
-  return {Quantile(values, trim), Quantile(values, 1 - trim)};
+// Both ends from one copy: the heading search asks for them 90 times per fit.
+Span Trimmed(std::vector<double> values, double trim) {
+  const double lo = QuantileInPlace(values, trim);
+  return {lo, QuantileInPlace(values, 1 - trim)};
 }
 
 // The heading (about up) at which the points lie closest to the sides of their footprint box

@@ -70,8 +70,6 @@ void ObjectTrack::StartSegment(const std::optional<GroundPlane>& floor_in_cam) {
 std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
                                              const std::vector<uint8_t>& usable) {
   const Segment& segment = segments_.back();
-  std::vector<Vec3> points;
-  std::vector<Vec2> pixels;
   std::vector<PoseObservation> observations;
   for (size_t f = 0; f < frame.features.size(); ++f) {
     if (!usable[f]) continue;
@@ -87,12 +85,16 @@ std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
     }
     if (!match || best > options_.relocalise_max_distance) continue;
     if (second <= 256 && best >= options_.relocalise_ratio * second) continue;
-    points.push_back(match->position_ref);
-    pixels.push_back(frame.features[f].pixel);
     observations.push_back(
         {match->position_ref, {frame.features[f].pixel, frame.features[f].u_right}});
   }
-  if (int(points.size()) < options_.relocalise_min_inliers) return std::nullopt;
+  if (int(observations.size()) < options_.relocalise_min_inliers) return std::nullopt;
+  std::vector<Vec3> points;
+  std::vector<Vec2> pixels;
+  for (const PoseObservation& o : observations) {
+    points.push_back(o.point_ref);
+    pixels.push_back(o.measurement.pixel);
+  }
   const PnpResult pnp = SolvePnpUsac(points, pixels, rig_.left, options_.relocalise_pnp);
   if (!pnp.ok || int(pnp.inliers.size()) < options_.relocalise_min_inliers) return std::nullopt;
   // The stereo depth of the matches refines the pose that PnP found from pixels alone.
@@ -136,7 +138,6 @@ void ObjectTrack::Record(const StereoFrame& frame, const Pose3& ref_from_cam,
   }
   ObjectPose pose;
   pose.time_s = frame.time_s;
-  pose.frame = frame.index;
   pose.segment = int(segments_.size()) - 1;
   pose.world_from_ref = world_from_cam * ref_from_cam.inverse();
   for (int m = 0; m < 2; ++m) pose.online[m] = segment.online[m];

@@ -40,7 +40,6 @@ struct ObjectTrackOptions {
 // gave from the points known then (the online origins).
 struct ObjectPose {
   double time_s = 0;
-  int frame = 0;
   int segment = 0;
   Pose3 world_from_ref = Pose3::Identity();
   ObjectShape online[2];  // per OriginMethod (no points: none known yet)

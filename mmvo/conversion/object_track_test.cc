@@ -101,7 +101,8 @@ TEST(ObjectTracker, TwoBoxesGetTheirOwnTrajectoriesAndCentres) {
     const Scene s = Observe(corridor, boxes, sides, i);
     tracker.Process(s.frame, s.labels, {1, 2}, CameraPose(i), FloorInCam(i));
   }
-  const auto trajectories = tracker.Trajectories();
+  const ObjectTrackerOptions defaults;
+  const auto trajectories = tracker.Trajectories(defaults.Method(), defaults.Online());
   ASSERT_EQ(trajectories.size(), 2u);
   for (int label : {1, 2}) {
     const Trajectory& t = trajectories.at(label);

@@ -46,14 +46,4 @@ std::map<int, Trajectory> ObjectTracker::Trajectories(OriginMethod method, bool 
   return out;
 }
 
-std::map<int, Trajectory> ObjectTracker::Trajectories() const {
-  return Trajectories(ParseOriginMethod(options_.origin), options_.update == "online");
-}
-
-double ObjectTracker::total_ms() const {
-  double ms = 0;
-  for (const auto& [label, track] : tracks_) ms += track->stats().ms;
-  return ms;
-}
-
 }  // namespace mmvo

@@ -24,6 +24,8 @@ struct ObjectTrackerOptions {
                                       // points of the run; online: each pose with the one known
                                       // at its frame
   std::string Check() const;          // empty when valid
+  OriginMethod Method() const { return ParseOriginMethod(origin); }
+  bool Online() const { return update == "online"; }
 };
 
 class ObjectTracker {
@@ -35,11 +37,10 @@ class ObjectTracker {
   // ObjectTrack::Track.
   void Process(const StereoFrame& frame, const std::vector<int>& labels, const std::set<int>& live,
                const Pose3& world_from_cam, const std::optional<GroundPlane>& floor_in_cam);
-  // world_from_object per object label, by the options' origin and update.
-  std::map<int, Trajectory> Trajectories() const;
+  // world_from_object per object label with a pose, with the given body frame (the options'
+  // is options.Method(), options.Online()).
   std::map<int, Trajectory> Trajectories(OriginMethod method, bool online) const;
   const std::map<int, std::unique_ptr<ObjectTrack>>& tracks() const { return tracks_; }
-  double total_ms() const;  // time spent on all the bodies [ms]
 
  private:
   StereoRig rig_;

@@ -103,18 +103,19 @@ class Labeller {
 
 // objects/<label>.tum as the options say, and every variant (origin method, offline or online)
 // under object_variants/<method>_<update>/ for comparison.
-void WriteObjects(const ObjectTracker& objects, const std::filesystem::path& folder) {
-  for (const auto& [label, trajectory] : objects.Trajectories()) {
-    WriteTum(folder / "objects" / (std::to_string(label) + ".tum"), trajectory);
-  }
+void WriteObjects(const ObjectTracker& objects, const ObjectTrackerOptions& options,
+                  const std::filesystem::path& folder) {
   for (OriginMethod method : {OriginMethod::kBoxCentre, OriginMethod::kSurfaceCentroid}) {
     for (bool online : {false, true}) {
       const std::filesystem::path variant =
           folder / "object_variants" /
           (OriginMethodName(method) + (online ? "_online" : "_offline"));
       std::filesystem::create_directories(variant);
+      const bool chosen = method == options.Method() && online == options.Online();
       for (const auto& [label, trajectory] : objects.Trajectories(method, online)) {
-        WriteTum(variant / (std::to_string(label) + ".tum"), trajectory);
+        const std::string name = std::to_string(label) + ".tum";
+        WriteTum(variant / name, trajectory);
+        if (chosen) WriteTum(folder / "objects" / name, trajectory);
       }
     }
   }
@@ -292,7 +293,7 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   if (objects) summary.objects = ObjectSummaries(*objects);
   if (request.write) {
     WriteTum(folder->staging() / "cam0.tum", cam0);
-    if (objects) WriteObjects(*objects, folder->staging());
+    if (objects) WriteObjects(*objects, options.objects, folder->staging());
     WriteTextFile(folder->staging() / "run.json",
                   summary.Json(options, sequence.folder()).dump(2) + "\n");
     folder->Commit();
