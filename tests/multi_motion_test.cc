@@ -106,8 +106,8 @@ void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
 // square track (mover 1) receding at 6.7-7.6 m, then crossing. The robot's and the
 // segmentation's bounds are the acceptance's. Of the objects' acceptance (issue 16: 0.08 m,
 // 0.05 m, 1.5 deg, 90 %), only the spinner's position and coverage are met on this stretch;
-// the other bounds guard today's figures (spinner: offset 0.050 m, rotation 7.7 deg; runner:
-// position 0.147 m, offset 0.112 m, rotation 36 deg, coverage after detection 83 %) against
+// the other bounds guard today's figures (spinner: offset 0.049 m, rotation 7.4 deg; runner:
+// position 0.142 m, offset 0.107 m, rotation 36 deg, coverage after detection 83 %) against
 // regression, and move towards the acceptance as the method improves. The runner is detected
 // after 126 frames (issue 15's bound is 30: it recedes along the optical axis until frame 75,
 // docs/tracking.md); the detection bound here guards that figure too.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/conversion/floor_motion.h"
 #include "mmvo/io/check_options.h"
 #include "mmvo/io/stopwatch.h"
 
@@ -50,6 +51,14 @@ std::string ObjectTrackOptions::Check() const {
   if (!(relocalise_ratio > 0 && relocalise_ratio <= 1)) return "relocalise_ratio must be in (0, 1]";
   if (relocalise_min_inliers < 4) return "relocalise_min_inliers must be >= 4";
   if (relocalise_attempts < 1) return "relocalise_attempts must be >= 1";
+  if (!(motion_prior_rotation_deg >= 0 && motion_prior_position_m >= 0) ||
+      ((motion_prior_rotation_deg > 0) != (motion_prior_position_m > 0))) {
+    return "motion_prior_rotation_deg and motion_prior_position_m must both be > 0, or both 0";
+  }
+  if (motion_prior_window < 1) return "motion_prior_window must be >= 1";
+  if (!(on_floor_max_tilt_deg >= 0 && on_floor_max_tilt_deg <= 180)) {
+    return "on_floor_max_tilt_deg must be in [0, 180]";
+  }
   return "";
 }
 
@@ -107,6 +116,41 @@ std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
   return cam_from_ref.inverse();
 }
 
+std::optional<PosePrior> ObjectTrack::MotionPrior(const StereoFrame& frame,
+                                                  const Pose3& world_from_cam) const {
+  const int window = options_.motion_prior_window;
+  if (options_.motion_prior_rotation_deg <= 0 || !anchored_ || last_frame_ != frame.index - 1 ||
+      int(recent_world_from_ref_.size()) < window + 1) {
+    return std::nullopt;
+  }
+  PosePrior prior;
+  const Segment& segment = segments_.back();
+  const ObjectShape& box = segment.online[int(OriginMethod::kBoxCentre)];
+  if (box.points > 0) {
+    prior.pivot_ref = box.ref_from_object.translation();
+  } else {
+    Vec3 sum = Vec3::Zero();
+    for (const auto& [id, point] : segment.odometry->map().points()) sum += point.position_ref;
+    const size_t count = segment.odometry->map().points().size();
+    if (count > 0) prior.pivot_ref = sum / double(count);
+  }
+  // Constant velocity in the ground frame over the window: the mean turn per frame, about the
+  // pivot (the body's centre; a turn about the reference frame, which may stand metres off the
+  // body, would swing it wide), and the mean shift of the pivot per frame.
+  const Pose3& first = recent_world_from_ref_.front();
+  const Pose3& last = recent_world_from_ref_.back();
+  const Eigen::AngleAxisd turn(Mat3(last.linear() * first.linear().transpose()));
+  const Mat3 step_turn = AxisAngle(turn.axis(), turn.angle() / window);
+  const Vec3& c = prior.pivot_ref;
+  const Vec3 centre_next = last * c + (last * c - first * c) / window;
+  const Mat3 rotation_next = step_turn * last.linear();
+  const Pose3 world_from_ref_next = MakePose(rotation_next, centre_next - rotation_next * c);
+  prior.cam_from_ref = world_from_cam.inverse() * world_from_ref_next;
+  prior.rotation_sigma_rad = options_.motion_prior_rotation_deg * M_PI / 180;
+  prior.position_sigma_m = options_.motion_prior_position_m;
+  return prior;
+}
+
 std::vector<Vec3> ObjectTrack::Points(const Segment& segment) const {
   std::vector<Vec3> points;
   points.reserve(segment.landmarks.size());
@@ -140,7 +184,16 @@ void ObjectTrack::Record(const StereoFrame& frame, const Pose3& ref_from_cam,
   pose.time_s = frame.time_s;
   pose.segment = int(segments_.size()) - 1;
   pose.world_from_ref = world_from_cam * ref_from_cam.inverse();
+  if (last_frame_ != frame.index - 1 || poses_.empty() || poses_.back().segment != pose.segment) {
+    recent_world_from_ref_.clear();
+  }
+  recent_world_from_ref_.push_back(pose.world_from_ref);
+  if (int(recent_world_from_ref_.size()) > options_.motion_prior_window + 1) {
+    recent_world_from_ref_.pop_front();
+  }
+  last_frame_ = frame.index;
   for (int m = 0; m < 2; ++m) pose.online[m] = segment.online[m];
+  if (segment.first_pose < 0) segment.first_pose = int(poses_.size());
   poses_.push_back(pose);
   if (stats_.first_frame < 0) stats_.first_frame = frame.index;
   stats_.last_frame = frame.index;
@@ -183,7 +236,10 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& us
         return false;
       }
     }
-    const TrackResult r = odometry.Track(frame, &usable, found_at ? &*found_at : nullptr);
+    const std::optional<PosePrior> prior =
+        found_at ? std::nullopt : MotionPrior(frame, world_from_cam);
+    const TrackResult r =
+        odometry.Track(frame, &usable, found_at ? &*found_at : nullptr, prior ? &*prior : nullptr);
     if (r.lost || (r.initialised && !found_at)) {
       // The odometry could not tell this pose: a gap, found again by the body's points; with
       // none to find it by, the next frame starts a new segment.
@@ -208,6 +264,26 @@ ObjectShape ObjectTrack::FinalShape(int segment, OriginMethod method) const {
   return Shape(segments_.at(size_t(segment)), method);
 }
 
+std::vector<bool> ObjectTrack::OnFloorSegments() const {
+  std::vector<std::vector<double>> tilts(segments_.size());
+  for (const ObjectPose& p : poses_) {
+    const Segment& segment = segments_[size_t(p.segment)];
+    if (!segment.floor_ref) continue;
+    const Pose3& start = poses_[size_t(segment.first_pose)].world_from_ref;
+    tilts[size_t(p.segment)].push_back(
+        TiltChange(p.world_from_ref, start, start.linear() * segment.floor_ref->up));
+  }
+  std::vector<bool> on_floor(segments_.size(), false);
+  for (size_t s = 0; s < segments_.size(); ++s) {
+    std::vector<double>& t = tilts[s];
+    if (!options_.on_floor || !segments_[s].floor_ref || t.empty()) continue;
+    const auto k = t.begin() + long(0.9 * double(t.size() - 1) + 0.5);
+    std::nth_element(t.begin(), k, t.end());
+    on_floor[s] = *k <= options_.on_floor_max_tilt_deg * M_PI / 180;
+  }
+  return on_floor;
+}
+
 Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
   std::vector<std::optional<Pose3>> final_ref_from_object;
   for (size_t s = 0; s < segments_.size(); ++s) {
@@ -215,6 +291,7 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
     final_ref_from_object.push_back(shape.points > 0 ? std::optional(shape.ref_from_object)
                                                      : std::nullopt);
   }
+  const std::vector<bool> on_floor = OnFloorSegments();
   Trajectory trajectory;
   int last_segment = -1;
   Mat3 continuation = Mat3::Identity();  // the segment's turn of the body axes
@@ -225,8 +302,8 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
     if (!final_frame) continue;
     const ObjectShape& online_shape = p.online[int(method)];
     if (online && online_shape.points == 0) continue;
-    Pose3 world_from_object =
-        p.world_from_ref * (online ? online_shape.ref_from_object : *final_frame);
+    const Pose3& ref_from_object = online ? online_shape.ref_from_object : *final_frame;
+    Pose3 world_from_object = p.world_from_ref * ref_from_object;
     // Each segment has body axes of its own: turn them to continue the orientation the body
     // had last (it is assumed not to have turned in the gap); online, a box's heading may also
     // jump by a quarter turn from one fit to the next.
@@ -239,6 +316,16 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
       continuation = Mat3::Identity();
     }
     world_from_object.linear() = world_from_object.linear() * continuation;
+    if (on_floor[size_t(p.segment)]) {
+      // Where this body frame was at the segment's first pose (the robot's pose there, as the
+      // reference frame is that camera): a motion on the floor keeps its tilt and height.
+      const Segment& segment = segments_[size_t(p.segment)];
+      const Pose3& world_from_start_ref = poses_[size_t(segment.first_pose)].world_from_ref;
+      Pose3 at_start = world_from_start_ref * ref_from_object;
+      at_start.linear() = at_start.linear() * continuation;
+      world_from_object = OnFloor(world_from_object, at_start,
+                                  world_from_start_ref.linear() * segment.floor_ref->up);
+    }
     trajectory.push_back({p.time_s, world_from_object});
     last_segment = p.segment;
   }

@@ -7,6 +7,7 @@
 // the track starts a new segment, with a reference frame of its own.
 #pragma once
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -33,7 +34,20 @@ struct ObjectTrackOptions {
   int relocalise_attempts = 10;      // failed frames with features before a new segment
   PnpOptions relocalise_pnp;         // the pose of the frame against the body's points
   OriginOptions origin;
-  std::string Check() const;  // empty when valid
+  // The motion prior (off by default: see docs/objects.md): each frame's pose is expected where
+  // the body's mean velocity in the ground frame over its last poses (its centre's shift and its
+  // turn about it) would bring it, within these spreads per frame; none until that many frames
+  // in a row have poses after a start or a gap. 0 and 0: no prior.
+  double motion_prior_rotation_deg = 0;  // spread of the body's turn about the expected [deg]
+  double motion_prior_position_m = 0;    // spread of its centre about the expected [m]
+  int motion_prior_window = 10;          // the body's step is its mean over this many [frames]
+  bool on_floor = true;  // bodies move on the floor (turn about up, slide along it): their poses
+                         // drop the tilt and height changes the odometry estimated (floor_motion.h;
+                         // needs the floor, i.e. the robot's start pose)
+  double on_floor_max_tilt_deg = 15;  // but a segment whose estimate tilted farther than this
+                                      // (90th percentile of its poses) is taken as not on the
+                                      // floor (tumbling) and keeps six degrees of freedom [deg]
+  std::string Check() const;          // empty when valid
 };
 
 // One frame tracked: where the body's reference frame was, and the body frame each method
@@ -67,8 +81,12 @@ class ObjectTrack {
   ObjectShape FinalShape(int segment, OriginMethod method) const;
   // world_from_object per pose: with each pose's online origin, or with its segment's final one;
   // poses without one (a segment that kept no points; online, before the first) are left out.
-  // A segment's body axes continue the orientation of the pose before it.
+  // A segment's body axes continue the orientation of the pose before it. With on_floor, the
+  // poses of the segments that moved on the floor are brought onto that motion.
   Trajectory Poses(OriginMethod method, bool online) const;
+  // Per segment: whether its poses are taken as moving on the floor (on_floor, a floor known,
+  // and the estimate's tilt within on_floor_max_tilt_deg).
+  std::vector<bool> OnFloorSegments() const;
   const std::vector<ObjectPose>& poses() const { return poses_; }
   const ObjectTrackStats& stats() const { return stats_; }
 
@@ -82,12 +100,15 @@ class ObjectTrack {
     std::map<int, Landmark> landmarks;  // by map point id
     std::vector<Vec3> viewpoints_ref;   // camera centres of its key frames
     std::optional<GroundPlane> floor_ref;
+    int first_pose = -1;    // index in poses_ of its first pose
     bool started = false;   // its first frame fixed its reference frame
     ObjectShape online[2];  // per OriginMethod, from the points of the last key frame
   };
   void StartSegment(const std::optional<GroundPlane>& floor_in_cam);
   // The camera pose against the segment's points, from the frame's features of the body.
   std::optional<Pose3> Relocalise(const StereoFrame& frame, const std::vector<uint8_t>& usable);
+  // The motion prior for this frame, when the last two frames were tracked.
+  std::optional<PosePrior> MotionPrior(const StereoFrame& frame, const Pose3& world_from_cam) const;
   void Record(const StereoFrame& frame, const Pose3& ref_from_cam, const Pose3& world_from_cam,
               bool keyframe);
   std::vector<Vec3> Points(const Segment& segment) const;
@@ -97,6 +118,10 @@ class ObjectTrack {
   ObjectTrackOptions options_;
   std::vector<Segment> segments_;
   bool anchored_ = false;  // the odometry's pose is the body's (no gap since)
+  // The body's last poses in the ground frame, of consecutive frames of the segment, newest
+  // last (at most motion_prior_window + 1), for the motion prior.
+  std::deque<Pose3> recent_world_from_ref_;
+  int last_frame_ = -1;  // frame index of the newest (-1: none)
   int failed_attempts_ = 0;
   std::vector<ObjectPose> poses_;
   ObjectTrackStats stats_;

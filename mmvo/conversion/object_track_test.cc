@@ -54,15 +54,22 @@ struct Scene {
   std::vector<int> labels;  // 0 corridor, 1 + b for box b
 };
 
+// Tumbling instead: turning about the corridor's cross axis (x), so that it does not keep to the
+// floor.
+Pose3 TumblingBoxPose(int frame, double side) {
+  return MakePose(AxisAngle(Vec3(1, 0, 0), 0.02 * frame), Vec3(side, 0.5, 3.0 + 0.015 * frame));
+}
+
 Scene Observe(const SyntheticWorld& corridor, const std::vector<SyntheticWorld>& boxes,
-              const std::vector<double>& sides, int index, const std::set<int>& hidden = {}) {
+              const std::vector<double>& sides, int index, const std::set<int>& hidden = {},
+              Pose3 (*box_pose)(int, double) = BoxPose) {
   const StereoRig rig;
   Scene s;
   s.frame = testing::ObserveWorld(corridor, rig, CameraPose(index), index, 0, 3);
   s.labels.assign(s.frame.features.size(), 0);
   for (size_t b = 0; b < boxes.size(); ++b) {
     if (hidden.count(int(b) + 1)) continue;
-    const StereoFrame box = testing::ObserveWorld(Moved(boxes[b], BoxPose(index, sides[b])), rig,
+    const StereoFrame box = testing::ObserveWorld(Moved(boxes[b], box_pose(index, sides[b])), rig,
                                                   CameraPose(index), index, 0, 5 + uint32_t(b));
     s.frame.features.insert(s.frame.features.end(), box.features.begin(), box.features.end());
     s.labels.resize(s.frame.features.size(), int(b) + 1);
@@ -76,12 +83,13 @@ GroundPlane FloorInCam(int frame) {
 }
 
 // The largest position and rotation error of a trajectory against a box's truth.
-std::pair<double, double> WorstError(const Trajectory& estimate, double side, int first_frame) {
+std::pair<double, double> WorstError(const Trajectory& estimate, double side, int first_frame,
+                                     Pose3 (*box_pose)(int, double) = BoxPose) {
   double position = 0, rotation = 0;
   for (size_t k = 0; k < estimate.size(); ++k) {
     const int frame = int(std::lround(estimate[k].time_s * 30));
-    const Pose3 truth = BoxPose(frame, side);
-    const Pose3 truth0 = BoxPose(first_frame, side), est0 = estimate.front().pose;
+    const Pose3 truth = box_pose(frame, side);
+    const Pose3 truth0 = box_pose(first_frame, side), est0 = estimate.front().pose;
     position = std::max(position, (estimate[k].pose.translation() - truth.translation()).norm());
     const Mat3 error = truth.linear().transpose() * estimate[k].pose.linear() *
                        est0.linear().transpose() * truth0.linear();
@@ -122,6 +130,61 @@ TEST(ObjectTracker, TwoBoxesGetTheirOwnTrajectoriesAndCentres) {
       }
     }
   }
+}
+
+TEST(ObjectTrack, ABodyOnTheFloorKeepsToItAndATumblingOneDoesNot) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  for (bool tumbling : {false, true}) {
+    ObjectTrack track(StereoRig{}, ObjectTrackOptions{});
+    Pose3 (*box_pose)(int, double) = tumbling ? TumblingBoxPose : BoxPose;
+    for (int i = 0; i < 60; ++i) {
+      const Scene s = Observe(corridor, boxes, {0.0}, i, {}, box_pose);
+      std::vector<uint8_t> usable(s.labels.size());
+      for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+      track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+    }
+    // 1.2 rad of tumble is far beyond on_floor_max_tilt_deg: six degrees of freedom are kept.
+    EXPECT_EQ(track.OnFloorSegments(), std::vector<bool>{!tumbling}) << "tumbling " << tumbling;
+    const Trajectory poses = track.Poses(OriginMethod::kSurfaceCentroid, false);
+    EXPECT_EQ(poses.size(), 60u);
+    EXPECT_LT(WorstError(poses, 0.0, 0, box_pose).second, 1e-3) << "tumbling " << tumbling;
+  }
+  ObjectTrackOptions free;
+  free.on_floor = false;
+  ObjectTrack track(StereoRig{}, free);
+  const Scene s = Observe(corridor, boxes, {0.0}, 0);
+  std::vector<uint8_t> usable(s.labels.size());
+  for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+  track.Track(s.frame, usable, CameraPose(0), FloorInCam(0));
+  EXPECT_EQ(track.OnFloorSegments(), std::vector<bool>{false}) << "on_floor off";
+}
+
+TEST(ObjectTrack, TheMotionPriorKeepsABodyOfConstantVelocityExact) {
+  // The box spins and recedes at constant rates in the ground frame: the prior's expectation
+  // is its true pose (up to the centre estimate), so the exact pixels still give it.
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  ObjectTrackOptions options;
+  options.motion_prior_rotation_deg = 0.05;
+  options.motion_prior_position_m = 0.002;
+  options.on_floor = false;
+  ObjectTrack track(StereoRig{}, options);
+  for (int i = 0; i < 60; ++i) {
+    const Scene s = Observe(corridor, boxes, {0.0}, i);
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    ASSERT_TRUE(track.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) << i;
+  }
+  const auto [position, rotation] =
+      WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
+  EXPECT_LT(position, 0.02);
+  EXPECT_LT(rotation, 1e-3);
+  options.motion_prior_window = 0;
+  EXPECT_NE(options.Check(), "");
+  options = {};
+  options.motion_prior_rotation_deg = 0.3;
+  EXPECT_NE(options.Check(), "") << "one spread without the other";
 }
 
 TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
@@ -177,6 +240,9 @@ TEST(ObjectTrackOptions, BadValuesAreRejected) {
   EXPECT_NE(o.Check(), "");
   o = {};
   o.relocalise_ratio = 0;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.on_floor_max_tilt_deg = -1;
   EXPECT_NE(o.Check(), "");
   ObjectTrackerOptions t;
   t.origin = "middle";

@@ -60,7 +60,8 @@ std::string BundleAdjustmentOptions::Check() const {
 
 std::vector<bool> OptimizePose(const StereoRig& rig,
                                const std::vector<PoseObservation>& observations,
-                               const BundleAdjustmentOptions& o, Pose3* cam_from_ref) {
+                               const BundleAdjustmentOptions& o, Pose3* cam_from_ref,
+                               const PosePrior* prior) {
   std::vector<bool> inlier(observations.size(), true);
   if (observations.size() < 3) return inlier;
   for (int round = 0; round < o.pose_rounds; ++round) {
@@ -76,6 +77,7 @@ std::vector<bool> OptimizePose(const StereoRig& rig,
           new ceres::HuberLoss(std::sqrt(Threshold(o, observations[i].measurement))), pose.data());
     }
     if (problem.NumResidualBlocks() < 3) break;
+    if (prior) AddPosePrior(*prior, pose.data(), &problem);
     ceres::Solver::Summary summary;
     ceres::Solve(QuietOptions(o.pose_iterations, ceres::DENSE_QR), &problem, &summary);
     if (summary.IsSolutionUsable()) *cam_from_ref = FromParameters(pose);
@@ -108,6 +110,11 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
   }
   for (size_t c = 0; c < poses.size(); ++c) {
     if (bundle->fixed[c]) problem.SetParameterBlockConstant(poses[c].data());
+  }
+  const int prior_camera = bundle->prior_camera;
+  if (prior_camera >= 0 && prior_camera < int(poses.size()) && !bundle->fixed[prior_camera] &&
+      problem.NumResidualBlocks() > 0) {
+    AddPosePrior(bundle->prior, poses[size_t(prior_camera)].data(), &problem);
   }
   if (problem.NumResidualBlocks() > 0) {
     ceres::Solver::Summary summary;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mmvo/odometry/pose_prior.h"
 #include "mmvo/odometry/reprojection_error.h"
 
 namespace mmvo {
@@ -25,11 +26,13 @@ struct PoseObservation {
   Measurement measurement;  // u_right < 0: monocular
 };
 
-// Refines *cam_from_ref; returns an inlier flag per observation (false also for points
-// behind the camera). Leaves the pose as it was if fewer than 3 observations are given.
+// Refines *cam_from_ref, with `prior` (optional) as one more term; returns an inlier flag per
+// observation (false also for points behind the camera). Leaves the pose as it was if fewer
+// than 3 observations are given.
 std::vector<bool> OptimizePose(const StereoRig& rig,
                                const std::vector<PoseObservation>& observations,
-                               const BundleAdjustmentOptions& options, Pose3* cam_from_ref);
+                               const BundleAdjustmentOptions& options, Pose3* cam_from_ref,
+                               const PosePrior* prior = nullptr);
 
 struct LocalBundle {
   struct Observation {
@@ -40,6 +43,8 @@ struct LocalBundle {
   std::vector<bool> fixed;          // poses held constant (the gauge)
   std::vector<Vec3> points_ref;
   std::vector<Observation> observations;
+  int prior_camera = -1;  // the pose `prior` applies to (-1: none)
+  PosePrior prior;
 };
 
 // Refines the free poses and all points in place; returns an inlier flag per observation

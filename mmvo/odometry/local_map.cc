@@ -66,7 +66,8 @@ void LocalMap::DropOldestKeyFrame() {
   keyframes_.pop_front();
 }
 
-Pose3 LocalMap::Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options) {
+Pose3 LocalMap::Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options,
+                         const PosePrior* newest_prior) {
   const int count = int(keyframes_.size());
   const int first_free = std::max(0, count - options_.window_keyframes);
   // Points of the window's key frames; their observations from older key frames tie the
@@ -100,6 +101,7 @@ Pose3 LocalMap::Optimize(const StereoRig& rig, const BundleAdjustmentOptions& op
       bundle.observations.push_back({c, it->second, obs.measurement});
     }
   }
+  if (newest_prior) bundle.prior_camera = count - 1, bundle.prior = *newest_prior;
   if (count >= 2) {
     const std::vector<bool> inlier = OptimizeLocalBundle(rig, options, &bundle);
     for (int c = 0; c < count; ++c) {

@@ -70,7 +70,9 @@ class LocalMap {
                    const std::vector<uint8_t>& usable_feature);
   // Local bundle adjustment over the window (older key frames fixed), then removes outlier
   // observations and culls weak points. Returns the newest key frame's refined pose.
-  Pose3 Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options);
+  // `newest_prior` (optional): a prior on the newest key frame's pose.
+  Pose3 Optimize(const StereoRig& rig, const BundleAdjustmentOptions& options,
+                 const PosePrior* newest_prior = nullptr);
 
  private:
   void DropOldestKeyFrame();

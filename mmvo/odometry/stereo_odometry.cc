@@ -115,7 +115,8 @@ void StereoOdometry::Restart(const StereoFrame& frame, const Pose3& ref_from_cam
 
 std::vector<TrackedFeature> StereoOdometry::RefinePose(const Matches& matches,
                                                        const StereoFrame& frame,
-                                                       Pose3* cam_from_ref, TrackResult* result) {
+                                                       const PosePrior* prior, Pose3* cam_from_ref,
+                                                       TrackResult* result) {
   std::vector<PoseObservation> observations;
   for (size_t i = 0; i < matches.features.size(); ++i) {
     const FrameFeature& f = frame.features[matches.features[i]];
@@ -123,7 +124,7 @@ std::vector<TrackedFeature> StereoOdometry::RefinePose(const Matches& matches,
         {map_.points().at(matches.point_ids[i]).position_ref, {f.pixel, f.u_right}});
   }
   const std::vector<bool> inlier =
-      OptimizePose(rig_, observations, options_.adjustment, cam_from_ref);
+      OptimizePose(rig_, observations, options_.adjustment, cam_from_ref, prior);
   // Point ids grow without bound over a run, so look them up in a sorted list.
   std::vector<int> observed_by_last;
   for (const KeyFrameObservation& obs : map_.last_keyframe().observations) {
@@ -147,7 +148,8 @@ std::vector<TrackedFeature> StereoOdometry::RefinePose(const Matches& matches,
 
 void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
                             const std::vector<TrackedFeature>& tracked,
-                            const std::vector<uint8_t>& usable, TrackResult* result) {
+                            const std::vector<uint8_t>& usable, const PosePrior* prior,
+                            TrackResult* result) {
   ++frames_since_keyframe_;
   result->keyframe = frames_since_keyframe_ >= options_.keyframe_interval ||
                      result->matched_last_keyframe < options_.keyframe_min_matches;
@@ -155,7 +157,7 @@ void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
   if (result->keyframe) {
     const auto start = std::chrono::steady_clock::now();
     map_.AddKeyFrame(frame, cam_from_ref, tracked, usable);
-    result->ref_from_cam = map_.Optimize(rig_, options_.adjustment).inverse();
+    result->ref_from_cam = map_.Optimize(rig_, options_.adjustment, prior).inverse();
     frames_since_keyframe_ = 0;
     result->timings.keyframe_ms = MsSince(start);
   }
@@ -165,7 +167,7 @@ void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
 
 TrackResult StereoOdometry::Track(const StereoFrame& frame,
                                   const std::vector<uint8_t>* usable_feature,
-                                  const Pose3* start_ref_from_cam) {
+                                  const Pose3* start_ref_from_cam, const PosePrior* prior) {
   const std::vector<uint8_t> all(frame.features.size(), 1);
   const std::vector<uint8_t>& usable = usable_feature ? *usable_feature : all;
   if (usable.size() != frame.features.size()) {
@@ -177,8 +179,9 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
     return result;
   }
   if (start_ref_from_cam) previous_cam_from_cam_ = Pose3::Identity();
-  const Pose3 predicted_ref_from_cam =
-      start_ref_from_cam ? *start_ref_from_cam : PredictedRefFromCam();
+  const Pose3 predicted_ref_from_cam = start_ref_from_cam ? *start_ref_from_cam
+                                       : prior            ? prior->cam_from_ref.inverse()
+                                                          : PredictedRefFromCam();
   if (restarted_blind_) {
     // The last restart found too few points (a blank view): start again from this frame at
     // the predicted pose; the loss was already reported.
@@ -215,12 +218,13 @@ TrackResult StereoOdometry::Track(const StereoFrame& frame,
       RobustStart(matches, frame, predicted_ref_from_cam.inverse(), &result.pnp_inliers);
   result.timings.pnp_ms = MsSince(start);
   start = std::chrono::steady_clock::now();
-  const std::vector<TrackedFeature> tracked = RefinePose(matches, frame, &cam_from_ref, &result);
+  const std::vector<TrackedFeature> tracked =
+      RefinePose(matches, frame, prior, &cam_from_ref, &result);
   result.timings.pose_ms = MsSince(start);
   if (result.inliers < options_.min_inliers) {
     return lose("only " + std::to_string(result.inliers) + " pose inliers");
   }
-  Accept(frame, cam_from_ref, tracked, usable, &result);
+  Accept(frame, cam_from_ref, tracked, usable, prior, &result);
   return result;
 }
 

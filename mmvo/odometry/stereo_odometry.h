@@ -58,8 +58,11 @@ class StereoOdometry {
   // start_ref_from_cam (optional) replaces the motion prediction: where the body was found
   // again after a loss (options.restart_on_loss 0); the motion model starts again from rest,
   // and where the map does not match there, it starts again at that pose (`initialised`).
+  // prior (optional): a motion model's expectation of this frame's pose, given from outside;
+  // it replaces the constant-velocity prediction and is one more term of the pose's (and a key
+  // frame's local) bundle adjustment.
   TrackResult Track(const StereoFrame& frame, const std::vector<uint8_t>* usable_feature = nullptr,
-                    const Pose3* start_ref_from_cam = nullptr);
+                    const Pose3* start_ref_from_cam = nullptr, const PosePrior* prior = nullptr);
   const LocalMap& map() const { return map_; }
   // The constant-velocity prediction of the next frame's ref_from_cam (the identity before the
   // first frame).
@@ -77,11 +80,12 @@ class StereoOdometry {
                     const Pose3& predicted_cam_from_ref, int* pnp_inliers) const;
   // Motion-only BA from *cam_from_ref; returns the inliers and counts them into result.
   std::vector<TrackedFeature> RefinePose(const Matches& matches, const StereoFrame& frame,
-                                         Pose3* cam_from_ref, TrackResult* result);
+                                         const PosePrior* prior, Pose3* cam_from_ref,
+                                         TrackResult* result);
   // Key-frame decision (and local BA), then the motion model update.
   void Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
               const std::vector<TrackedFeature>& tracked, const std::vector<uint8_t>& usable,
-              TrackResult* result);
+              const PosePrior* prior, TrackResult* result);
   void Restart(const StereoFrame& frame, const Pose3& ref_from_cam,
                const std::vector<uint8_t>& usable, TrackResult* result);
 

@@ -16,7 +16,7 @@
 namespace mmvo {
 namespace {
 
-using FieldRef = std::variant<int*, double*, uint32_t*, std::vector<double>*, std::string*>;
+using FieldRef = std::variant<int*, double*, uint32_t*, bool*, std::vector<double>*, std::string*>;
 using FieldList = std::vector<std::pair<std::string, FieldRef>>;
 
 // The fields of one odometry's options under `prefix` (the robot's and the objects').
@@ -58,6 +58,11 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.origin", &o.origin},
       {"objects.update", &o.update},
       {"objects.track.min_features", &t.min_features},
+      {"objects.track.motion_prior_rotation_deg", &t.motion_prior_rotation_deg},
+      {"objects.track.motion_prior_position_m", &t.motion_prior_position_m},
+      {"objects.track.motion_prior_window", &t.motion_prior_window},
+      {"objects.track.on_floor", &t.on_floor},
+      {"objects.track.on_floor_max_tilt_deg", &t.on_floor_max_tilt_deg},
       {"objects.track.min_landmark_found", &t.min_landmark_found},
       {"objects.track.relocalise_max_distance", &t.relocalise_max_distance},
       {"objects.track.relocalise_ratio", &t.relocalise_ratio},
@@ -223,9 +228,13 @@ void Assign(const std::filesystem::path& path, const std::string& key, const YAM
     }
     *field = std::move(values);
     return;
-  } else if (node.IsSequence()) {
-    throw InputError(Where(path, node.Mark()) + ": key '" + key + "': expected " +
-                     (std::is_same_v<T, double> ? "a number" : "an integer") + ", got a list");
+  }
+  const char* expected = std::is_same_v<T, double> ? "a number"
+                         : std::is_same_v<T, bool> ? "true or false"
+                                                   : "an integer";
+  if (node.IsSequence()) {
+    throw InputError(Where(path, node.Mark()) + ": key '" + key + "': expected " + expected +
+                     ", got a list");
   }
   try {
     if constexpr (std::is_same_v<T, uint32_t>) {
@@ -236,7 +245,6 @@ void Assign(const std::filesystem::path& path, const std::string& key, const YAM
       *field = node.as<T>();
     }
   } catch (const YAML::Exception&) {
-    const char* expected = std::is_same_v<T, double> ? "a number" : "an integer";
     throw InputError(Where(path, node.Mark()) + ": key '" + key + "': expected " + expected +
                      ", got '" + node.Scalar() + "'");
   }
@@ -253,6 +261,8 @@ void EmitJson(const nlohmann::ordered_json& json, YAML::Emitter* out) {
   if (!json.is_object()) {
     if (json.is_string()) {
       *out << json.get<std::string>();
+    } else if (json.is_boolean()) {
+      *out << json.get<bool>();
     } else if (json.is_number_float()) {
       *out << json.get<double>();
     } else {

@@ -69,6 +69,21 @@ TEST(RunOptions, NamesReadAndPrint) {
               ::testing::HasSubstr(":2:11: key 'objects.origin': expected a name"));
 }
 
+TEST(RunOptions, SwitchesReadAndPrint) {
+  RunOptions options;
+  LoadRunOptions(WriteFile("mmvo_switch.yaml", "objects:\n  track:\n    on_floor: false\n"),
+                 &options);
+  EXPECT_FALSE(options.objects.track.on_floor);
+  EXPECT_THAT(RunOptionsYaml(options), ::testing::HasSubstr("on_floor: false"));
+  EXPECT_EQ(RunOptionsJson(options)["objects"]["track"]["on_floor"], false);
+  RunOptions loaded;
+  LoadRunOptions(WriteFile("mmvo_switch_back.yaml", RunOptionsYaml(options)), &loaded);
+  EXPECT_EQ(RunOptionsYaml(loaded), RunOptionsYaml(options));
+  EXPECT_THAT(LoadError("objects:\n  track:\n    on_floor: maybe\n"),
+              ::testing::HasSubstr(":3:15: key 'objects.track.on_floor': expected true or false, "
+                                   "got 'maybe'"));
+}
+
 TEST(RunOptions, PartialFileKeepsTheDefaults) {
   RunOptions options;
   LoadRunOptions(WriteFile("mmvo_partial.yaml", "odometry:\n  keyframe_interval: 3\n"), &options);

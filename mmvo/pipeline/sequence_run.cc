@@ -129,6 +129,7 @@ std::map<int, ObjectSummary> ObjectSummaries(const ObjectTracker& objects) {
     if (o.stats.segments > 0) {
       o.box = track->FinalShape(o.stats.segments - 1, OriginMethod::kBoxCentre);
     }
+    for (bool on_floor : track->OnFloorSegments()) o.on_floor_segments += on_floor;
   }
   return out;
 }
@@ -214,6 +215,7 @@ nlohmann::json RunSummary::Json(const RunOptions& options,
           {"gap_frames", s.gaps},
           {"relocalisations", s.relocalisations},
           {"segments", s.segments},
+          {"on_floor_segments", o.on_floor_segments},
           {"ms", s.ms},
           {"box_extent_m", {o.box.extent_m.x(), o.box.extent_m.y(), o.box.extent_m.z()}},
           {"box_extent_seen", {o.box.seen_x, o.box.seen_y}},

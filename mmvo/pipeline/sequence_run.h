@@ -44,7 +44,8 @@ struct StageTimes {
 // One object label's odometry over the run (multi mode).
 struct ObjectSummary {
   ObjectTrackStats stats;
-  ObjectShape box;  // the box_centre body frame of its last segment, from all its points
+  ObjectShape box;            // the box_centre body frame of its last segment, from all its points
+  int on_floor_segments = 0;  // segments whose poses were taken as moving on the floor
 };
 
 struct RunSummary {
