@@ -3,7 +3,8 @@
 // crossing the view, the start of sequence III (a box walking ahead of the robot, the case
 // classic VO fails on) and the start of sequence V (two boxes: the objects' trajectories). The
 // bounds are those of the multi-motion acceptance (docs/tracking.md, docs/objects.md) at the
-// lengths the gate affords, except where a test says it guards today's figure.
+// lengths the gate affords, except where a test says it guards today's figure. Paper (label
+// paper): the whole paper sequences at the objects' acceptance.
 #include <gtest/gtest.h>
 
 #include "tests/simulate_run_evaluate.h"
@@ -126,6 +127,38 @@ TEST(Gate, ObjectsOfSequenceFive) {
   runner.max_rotation_deg = 45;
   runner.min_coverage_after_detection = 0.75;
   ExpectObjectWithin(e, 1, runner);
+}
+
+// The acceptance of issue 16 on the whole paper sequences (label paper, about 25 minutes): the
+// robot within the multi-motion bounds on all five, every mover of III-V within the objects'
+// (ObjectBounds' defaults). It fails today on the objects (docs/objects.md#figures lists by
+// how much); the bounds are the acceptance's and stay so.
+void ExpectRobotAndObjectsWithin(const std::string& scenario, const std::vector<int>& movers) {
+  const Evaluation e = SimulateRunEvaluate(scenario, -1);
+  EXPECT_FALSE(e.robot.failed);
+  testing::ExpectRobotWithin(e.robot, kMaxPositionRmseM, kMaxRotationRmseDeg);
+  EXPECT_EQ(e.objects.size(), movers.size()) << "movers in the ground truth";
+  for (int mover : movers) ExpectObjectWithin(e, mover, ObjectBounds{});
+}
+
+TEST(Paper, SequenceOne) {
+  ExpectRobotAndObjectsWithin("scenarios/paper/seq1_l_shaped_static.yaml", {});
+}
+
+TEST(Paper, SequenceTwo) {
+  ExpectRobotAndObjectsWithin("scenarios/paper/seq2_s_shaped_static.yaml", {});
+}
+
+TEST(Paper, SequenceThree) {
+  ExpectRobotAndObjectsWithin("scenarios/paper/seq3_l_shaped_one_box.yaml", {1});
+}
+
+TEST(Paper, SequenceFour) {
+  ExpectRobotAndObjectsWithin("scenarios/paper/seq4_s_shaped_one_box.yaml", {1});
+}
+
+TEST(Paper, SequenceFive) {
+  ExpectRobotAndObjectsWithin("scenarios/paper/seq5_forward_back_two_boxes.yaml", {1, 2});
 }
 
 }  // namespace
