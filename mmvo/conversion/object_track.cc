@@ -27,6 +27,13 @@ Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previou
   return best;
 }
 
+// The q-quantile (0..1) of `values` (reordered).
+double QuantileOf(std::vector<double>& values, double q) {
+  const auto k = values.begin() + long(q * double(values.size() - 1) + 0.5);
+  std::nth_element(values.begin(), k, values.end());
+  return *k;
+}
+
 }  // namespace
 
 OdometryOptions ObjectOdometryDefaults() {
@@ -56,6 +63,7 @@ std::string ObjectTrackOptions::Check() const {
     return "motion_prior_rotation_deg and motion_prior_position_m must both be > 0, or both 0";
   }
   if (motion_prior_window < 1) return "motion_prior_window must be >= 1";
+  if (!(gate_margin_m >= 0)) return "gate_margin_m must be >= 0";
   if (!(on_floor_max_tilt_deg >= 0 && on_floor_max_tilt_deg <= 180)) {
     return "on_floor_max_tilt_deg must be in [0, 180]";
   }
@@ -151,6 +159,33 @@ std::optional<PosePrior> ObjectTrack::MotionPrior(const StereoFrame& frame,
   return prior;
 }
 
+int ObjectTrack::GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>* usable) const {
+  if (options_.gate_margin_m <= 0 || !anchored_ || segments_.empty() || !segments_.back().started) {
+    return 0;
+  }
+  const StereoOdometry& odometry = *segments_.back().odometry;
+  const auto& points = odometry.map().points();
+  if (points.size() < 3) return 0;
+  // The body's centre and radius from its map (the 90th percentile: a few mislabelled points
+  // do not widen it), placed in this frame by the odometry's prediction (not by the label's
+  // features: another mover may bring as many as the body).
+  Vec3 centre_ref = Vec3::Zero();
+  for (const auto& [id, point] : points) centre_ref += point.position_ref / double(points.size());
+  std::vector<double> distance;
+  for (const auto& [id, point] : points)
+    distance.push_back((point.position_ref - centre_ref).norm());
+  const double radius = QuantileOf(distance, 0.9);
+  const Vec3 centre_cam = odometry.PredictedRefFromCam().inverse() * centre_ref;
+  int gated = 0;
+  for (size_t f = 0; f < frame.features.size(); ++f) {
+    const FrameFeature& feature = frame.features[f];
+    if (!(*usable)[f] || !feature.HasStereo()) continue;
+    const double beyond = (feature.point_cam - centre_cam).norm() - radius;
+    if (beyond > options_.gate_margin_m + 2 * feature.sigma_z_m) (*usable)[f] = 0, ++gated;
+  }
+  return gated;
+}
+
 std::vector<Vec3> ObjectTrack::Points(const Segment& segment) const {
   std::vector<Vec3> points;
   points.reserve(segment.landmarks.size());
@@ -200,13 +235,15 @@ void ObjectTrack::Record(const StereoFrame& frame, const Pose3& ref_from_cam,
   ++stats_.tracked;
 }
 
-bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& usable,
+bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& label_features,
                         const Pose3& world_from_cam,
                         const std::optional<GroundPlane>& floor_in_cam) {
-  if (usable.size() != frame.features.size()) {
+  if (label_features.size() != frame.features.size()) {
     throw std::invalid_argument("ObjectTrack::Track: one usable flag per feature expected");
   }
   const auto start = std::chrono::steady_clock::now();
+  std::vector<uint8_t> usable = label_features;
+  stats_.gated_features += GateFarFeatures(frame, &usable);
   const bool tracked = [&] {
     int count = 0;
     for (uint8_t u : usable) count += u;
@@ -277,9 +314,7 @@ std::vector<bool> ObjectTrack::OnFloorSegments() const {
   for (size_t s = 0; s < segments_.size(); ++s) {
     std::vector<double>& t = tilts[s];
     if (!options_.on_floor || !segments_[s].floor_ref || t.empty()) continue;
-    const auto k = t.begin() + long(0.9 * double(t.size() - 1) + 0.5);
-    std::nth_element(t.begin(), k, t.end());
-    on_floor[s] = *k <= options_.on_floor_max_tilt_deg * M_PI / 180;
+    on_floor[s] = QuantileOf(t, 0.9) <= options_.on_floor_max_tilt_deg * M_PI / 180;
   }
   return on_floor;
 }

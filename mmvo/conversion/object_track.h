@@ -25,9 +25,14 @@ OdometryOptions ObjectOdometryDefaults();
 
 struct ObjectTrackOptions {
   OdometryOptions odometry = ObjectOdometryDefaults();
-  int min_features = 10;             // a frame with fewer features of the label is a gap
-  int min_landmark_found = 3;        // a map point is one of the body's points once it was a pose
-                                     // inlier in this many frames (the others may be mislabelled)
+  int min_features = 10;       // a frame with fewer features of the label is a gap
+  double gate_margin_m = 1.5;  // a feature of the label whose stereo point lies farther than this
+                               // (plus two depth sigmas) beyond the body's radius from its centre,
+                               // where the odometry expects the body in the frame, is not the
+                               // body's (another mover under its label) and is left out; 0: none
+                               // [m]
+  int min_landmark_found = 3;  // a map point is one of the body's points once it was a pose
+                               // inlier in this many frames (the others may be mislabelled)
   int relocalise_max_distance = 50;  // descriptor match to the body's points [bits]
   double relocalise_ratio = 0.8;     // best distance below this share of the second best
   int relocalise_min_inliers = 6;    // PnP inliers that find the body again
@@ -65,17 +70,19 @@ struct ObjectTrackStats {
   int gaps = 0;             // frames of a live label without a pose
   int relocalisations = 0;  // found again after a gap
   int segments = 0;
-  double ms = 0;  // time spent on this body [ms]
+  int gated_features = 0;  // features of the label left out as too far from the body
+  double ms = 0;           // time spent on this body [ms]
 };
 
 class ObjectTrack {
  public:
   // Throws std::invalid_argument for invalid options.
   ObjectTrack(const StereoRig& rig, const ObjectTrackOptions& options);
-  // One frame: `usable` flags the label's features (one per frame feature). world_from_cam:
-  // the robot's pose of the frame; floor_in_cam: the floor in its camera, when known. Returns
-  // whether the frame got a pose.
-  bool Track(const StereoFrame& frame, const std::vector<uint8_t>& usable,
+  // One frame: `label_features` flags the label's features (one per frame feature); those too
+  // far from the body are left out (gate_margin_m). world_from_cam: the robot's pose of the
+  // frame; floor_in_cam: the floor in its camera, when known. Returns whether the frame got a
+  // pose.
+  bool Track(const StereoFrame& frame, const std::vector<uint8_t>& label_features,
              const Pose3& world_from_cam, const std::optional<GroundPlane>& floor_in_cam);
   // The body frame of a segment from all the points it gathered.
   ObjectShape FinalShape(int segment, OriginMethod method) const;
@@ -107,6 +114,9 @@ class ObjectTrack {
   void StartSegment(const std::optional<GroundPlane>& floor_in_cam);
   // The camera pose against the segment's points, from the frame's features of the body.
   std::optional<Pose3> Relocalise(const StereoFrame& frame, const std::vector<uint8_t>& usable);
+  // Clears the usable flags of the features too far from the body (gate_margin_m); returns
+  // how many.
+  int GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>* usable) const;
   // The motion prior for this frame, when the last two frames were tracked.
   std::optional<PosePrior> MotionPrior(const StereoFrame& frame, const Pose3& world_from_cam) const;
   void Record(const StereoFrame& frame, const Pose3& ref_from_cam, const Pose3& world_from_cam,

@@ -187,6 +187,41 @@ TEST(ObjectTrack, TheMotionPriorKeepsABodyOfConstantVelocityExact) {
   EXPECT_NE(options.Check(), "") << "one spread without the other";
 }
 
+TEST(ObjectTrack, AnotherMoverUnderTheLabelIsLeftOut) {
+  // Two boxes 3 m apart; from frame 20 on, the far one's features carry the near one's label
+  // too (as a segmentation that merged them would give). The gate leaves them out, and the
+  // near box keeps its trajectory; without it, the box's odometry takes the other's points.
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2),
+                                             MakeBox(Vec3(0.6, 1.0, 0.6), 60, 4)};
+  for (double margin : {1.5, 0.0}) {
+    ObjectTrackOptions options;
+    options.gate_margin_m = margin;
+    ObjectTrack track(StereoRig{}, options);
+    for (int i = 0; i < 60; ++i) {
+      // The second box stands still 3 m across, so its points do not follow the first.
+      Scene s = Observe(corridor, boxes, {-1.5, 1.5}, i);
+      std::vector<uint8_t> usable(s.labels.size());
+      for (size_t f = 0; f < usable.size(); ++f) {
+        usable[f] = s.labels[f] == 1 || (i >= 20 && s.labels[f] == 2);
+      }
+      track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+    }
+    if (margin > 0) {
+      EXPECT_GT(track.stats().gated_features, 40 * 60) << "the other box's, in each of 40 frames";
+      const auto [position, rotation] =
+          WorstError(track.Poses(OriginMethod::kSurfaceCentroid, false), -1.5, 0);
+      EXPECT_LT(rotation, 1e-3);
+      EXPECT_EQ(track.stats().gaps, 0);
+    } else {
+      EXPECT_EQ(track.stats().gated_features, 0);
+      const auto [position, rotation] =
+          WorstError(track.Poses(OriginMethod::kSurfaceCentroid, false), -1.5, 0);
+      EXPECT_GT(rotation, 0.1) << "without the gate the other box's points pull the pose";
+    }
+  }
+}
+
 TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
