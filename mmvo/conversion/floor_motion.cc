@@ -1,6 +1,5 @@
 #include "mmvo/conversion/floor_motion.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace mmvo {

@@ -7,14 +7,14 @@
 #include <tuple>
 
 namespace mmvo {
-namespace {
 
-// The q-quantile (0..1) of `values`, reordering them partly (nth_element).
 double QuantileInPlace(std::vector<double>& values, double q) {
   const size_t k = std::min(values.size() - 1, size_t(q * double(values.size() - 1) + 0.5));
   std::nth_element(values.begin(), values.begin() + long(k), values.end());
   return values[k];
 }
+
+namespace {
 
 double Quantile(std::vector<double> values, double q) { return QuantileInPlace(values, q); }
 

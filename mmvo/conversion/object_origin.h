@@ -53,6 +53,9 @@ struct ObjectShape {
   int points = 0;  // points used
 };
 
+// The q-quantile (0..1) of `values` (not empty), reordering them partly (nth_element).
+double QuantileInPlace(std::vector<double>& values, double q);
+
 // Both methods first keep the points' core: those within max(core_factor x the median distance,
 // core_min_radius_m) of the median, measured across `up` (the floor's up, else the camera's).
 std::vector<Vec3> CorePoints(const std::vector<Vec3>& points_ref, const Vec3& up,

@@ -27,11 +27,11 @@ Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previou
   return best;
 }
 
-// The q-quantile (0..1) of `values` (reordered).
-double QuantileOf(std::vector<double>& values, double q) {
-  const auto k = values.begin() + long(q * double(values.size() - 1) + 0.5);
-  std::nth_element(values.begin(), k, values.end());
-  return *k;
+// The centroid of an odometry's map points (zero for none).
+Vec3 MapCentroid(const LocalMap& map) {
+  Vec3 sum = Vec3::Zero();
+  for (const auto& [id, point] : map.points()) sum += point.position_ref;
+  return map.points().empty() ? sum : Vec3(sum / double(map.points().size()));
 }
 
 }  // namespace
@@ -137,10 +137,7 @@ std::optional<PosePrior> ObjectTrack::MotionPrior(const StereoFrame& frame,
   if (box.points > 0) {
     prior.pivot_ref = box.ref_from_object.translation();
   } else {
-    Vec3 sum = Vec3::Zero();
-    for (const auto& [id, point] : segment.odometry->map().points()) sum += point.position_ref;
-    const size_t count = segment.odometry->map().points().size();
-    if (count > 0) prior.pivot_ref = sum / double(count);
+    prior.pivot_ref = MapCentroid(segment.odometry->map());
   }
   // Constant velocity in the ground frame over the window: the mean turn per frame, about the
   // pivot (the body's centre; a turn about the reference frame, which may stand metres off the
@@ -169,12 +166,11 @@ int ObjectTrack::GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>*
   // The body's centre and radius from its map (the 90th percentile: a few mislabelled points
   // do not widen it), placed in this frame by the odometry's prediction (not by the label's
   // features: another mover may bring as many as the body).
-  Vec3 centre_ref = Vec3::Zero();
-  for (const auto& [id, point] : points) centre_ref += point.position_ref / double(points.size());
+  const Vec3 centre_ref = MapCentroid(odometry.map());
   std::vector<double> distance;
   for (const auto& [id, point] : points)
     distance.push_back((point.position_ref - centre_ref).norm());
-  const double radius = QuantileOf(distance, 0.9);
+  const double radius = QuantileInPlace(distance, 0.9);
   const Vec3 centre_cam = odometry.PredictedRefFromCam().inverse() * centre_ref;
   int gated = 0;
   for (size_t f = 0; f < frame.features.size(); ++f) {
@@ -314,7 +310,7 @@ std::vector<bool> ObjectTrack::OnFloorSegments() const {
   for (size_t s = 0; s < segments_.size(); ++s) {
     std::vector<double>& t = tilts[s];
     if (!options_.on_floor || !segments_[s].floor_ref || t.empty()) continue;
-    on_floor[s] = QuantileOf(t, 0.9) <= options_.on_floor_max_tilt_deg * M_PI / 180;
+    on_floor[s] = QuantileInPlace(t, 0.9) <= options_.on_floor_max_tilt_deg * M_PI / 180;
   }
   return on_floor;
 }
