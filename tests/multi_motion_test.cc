@@ -121,7 +121,7 @@ TEST(Gate, ObjectsOfSequenceFive) {
   ExpectWithinBounds(e, b);
   ObjectBounds spinner;
   spinner.max_offset_position_m = 0.06;
-  spinner.max_rotation_deg = 9;
+  spinner.max_rotation_deg = 7;  // 4.9 deg with the faces' heading (8.6 deg before it)
   ExpectObjectWithin(e, 2, spinner);
   ObjectBounds runner;
   runner.max_position_m = 0.25;

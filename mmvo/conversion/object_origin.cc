@@ -30,38 +30,137 @@ Span Trimmed(std::vector<double> values, double trim) {
   return {lo, QuantileInPlace(values, 1 - trim)};
 }
 
-// The heading (about up) at which the points lie closest to the sides of their footprint box
-// (a Gaussian form of the closeness criterion of L-shape fitting, Zhang et al. 2017): a box
-// shows its faces, so its points line the box's sides. Returns the angle in [0, 90) deg from e1
-// [rad].
-double BestHeading(const std::vector<Vec2>& footprint, const OriginOptions& options) {
-  double best_score = -1, best = 0;
-  std::vector<double> along(footprint.size()), across(footprint.size());
+// The closeness score of the footprint to the sides of its box at heading `yaw` [rad].
+double SideScore(const std::vector<Vec2>& footprint, double yaw, const OriginOptions& options,
+                 std::vector<double>* along, std::vector<double>* across) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  for (size_t i = 0; i < footprint.size(); ++i) {
+    (*along)[i] = c * footprint[i].x() + s * footprint[i].y();
+    (*across)[i] = -s * footprint[i].x() + c * footprint[i].y();
+  }
+  const Span a = Trimmed(*along, options.trim_share), b = Trimmed(*across, options.trim_share);
+  double score = 0;
+  for (size_t i = 0; i < footprint.size(); ++i) {
+    const double to_side =
+        std::min(std::min(std::abs((*along)[i] - a.lo), std::abs(a.hi - (*along)[i])),
+                 std::min(std::abs((*across)[i] - b.lo), std::abs(b.hi - (*across)[i])));
+    const double z = to_side / options.side_tolerance_m;
+    score += std::exp(-0.5 * z * z);
+  }
+  return score;
+}
+
+// The heading search of BoxHeading (declared in the header): the best step, then the vertex of
+// the parabola through it and its neighbours (the score is smooth in the heading), so the
+// heading is finer than the step.
+HeadingFit SearchHeading(const std::vector<Vec2>& footprint, const OriginOptions& options) {
+  std::vector<double> along(footprint.size()), across(footprint.size()), scores;
+  const double step = options.yaw_step_deg * M_PI / 180;
   for (double deg = 0; deg < 90; deg += options.yaw_step_deg) {
-    const double yaw = deg * M_PI / 180, c = std::cos(yaw), s = std::sin(yaw);
-    for (size_t i = 0; i < footprint.size(); ++i) {
-      along[i] = c * footprint[i].x() + s * footprint[i].y();
-      across[i] = -s * footprint[i].x() + c * footprint[i].y();
-    }
-    const Span a = Trimmed(along, options.trim_share), b = Trimmed(across, options.trim_share);
-    double score = 0;
-    for (size_t i = 0; i < footprint.size(); ++i) {
-      const double to_side =
-          std::min(std::min(std::abs(along[i] - a.lo), std::abs(a.hi - along[i])),
-                   std::min(std::abs(across[i] - b.lo), std::abs(b.hi - across[i])));
-      const double z = to_side / options.side_tolerance_m;
-      score += std::exp(-0.5 * z * z);
-    }
-    if (score > best_score) best_score = score, best = yaw;
+    scores.push_back(SideScore(footprint, deg * M_PI / 180, options, &along, &across));
+  }
+  const size_t n = scores.size();
+  const size_t best = size_t(std::max_element(scores.begin(), scores.end()) - scores.begin());
+  // A quarter turn is the score's period: the neighbours wrap around.
+  const double before =
+      best > 0 ? scores[best - 1] : SideScore(footprint, -step, options, &along, &across);
+  const double after = best + 1 < n
+                           ? scores[best + 1]
+                           : SideScore(footprint, double(n) * step, options, &along, &across);
+  const double curvature = before - 2 * scores[best] + after;
+  const double shift =
+      curvature < 0 ? std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5) : 0;
+  double heading = (double(best) + shift) * step;
+  heading -= M_PI / 2 * std::floor(heading / (M_PI / 2));
+  return {heading, scores[best] / double(footprint.size())};
+}
+
+// The densest window of width `band` over sorted `values`: [first, last] indices.
+std::pair<size_t, size_t> DensestWindow(const std::vector<double>& sorted, double band) {
+  std::pair<size_t, size_t> best{0, 0};
+  for (size_t first = 0, last = 0; last < sorted.size(); ++last) {
+    while (sorted[last] - sorted[first] > band) ++first;
+    if (last - first > best.second - best.first) best = {first, last};
   }
   return best;
+}
+
+double MedianOf(const std::vector<double>& sorted, size_t first, size_t last) {
+  return 0.5 * (sorted[first + (last - first) / 2] + sorted[last - (last - first) / 2]);
+}
+
+// The points beyond a face's pile (which ends at `edge`), in order outward from it, up to the
+// first gap wider than `gap` beyond which lie at most `stray_share` of them (strays; a sparse
+// body's surface also has gaps, with most of its points beyond them).
+std::vector<double> ContiguousFrom(double edge, std::vector<double> beyond, double gap,
+                                   double stray_share) {
+  std::sort(beyond.begin(), beyond.end(),
+            [edge](double a, double b) { return std::abs(a - edge) < std::abs(b - edge); });
+  double reached = edge;
+  for (size_t kept = 0; kept < beyond.size(); reached = beyond[kept++]) {
+    const bool strays_beyond = double(beyond.size() - kept) <= stray_share * double(beyond.size());
+    if (std::abs(beyond[kept] - reached) > gap && strays_beyond) {
+      beyond.resize(kept);
+      break;
+    }
+  }
+  return beyond;
+}
+
+// The ends of the body along one axis. Where a face was seen from the front, its points pile up
+// about it by their depth noise, and the trimmed ends of all points would lie a noise's width
+// outside it: the face is the pile's median instead. The body then spans from the face to
+// the far end of the points on the other side of it (the side faces seen, up to their first
+// gap), which is the pile's median again where the far face was seen from the front too.
+Span FaceAwareSpan(const std::vector<double>& values, const OriginOptions& options) {
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  const auto [first, last] = DensestWindow(sorted, options.face_band_m);
+  if (double(last - first + 1) < options.face_share * double(sorted.size())) {
+    // No face seen from the front: the points contiguous with the median's, less the trim.
+    const size_t middle = sorted.size() / 2;
+    std::vector<double> body =
+        ContiguousFrom(sorted[middle], {sorted.begin(), sorted.begin() + long(middle)},
+                       options.surface_gap_m, options.stray_share);
+    const std::vector<double> above =
+        ContiguousFrom(sorted[middle], {sorted.begin() + long(middle), sorted.end()},
+                       options.surface_gap_m, options.stray_share);
+    body.insert(body.end(), above.begin(), above.end());
+    return Trimmed(body, options.trim_share);
+  }
+  const double face = MedianOf(sorted, first, last);
+  const std::vector<double> below =
+      ContiguousFrom(sorted[first], {sorted.begin(), sorted.begin() + long(first)},
+                     options.surface_gap_m, options.stray_share);
+  const std::vector<double> above =
+      ContiguousFrom(sorted[last], {sorted.begin() + long(last) + 1, sorted.end()},
+                     options.surface_gap_m, options.stray_share);
+  // The body lies on the side the points reach farther; the other holds the face's noise.
+  const auto reach = [face](const std::vector<double>& side) {
+    return side.empty() ? 0.0 : std::abs(side.back() - face);
+  };
+  const bool body_above = reach(above) >= reach(below);
+  std::vector<double> side = body_above ? above : below;
+  if (side.empty()) return {face, face};
+  std::sort(side.begin(), side.end());
+  const auto [far_first, far_last] = DensestWindow(side, options.face_band_m);
+  const Span trimmed = Trimmed(side, options.trim_share);
+  double far = body_above ? trimmed.hi : trimmed.lo;
+  // A second pile is the far face when it lies in the outer half of the span beyond the near
+  // one (the side faces spread evenly between the two).
+  const double far_median = MedianOf(side, far_first, far_last);
+  const bool far_face =
+      double(far_last - far_first + 1) >= options.face_share * double(side.size()) &&
+      (body_above ? far_median >= trimmed.Centre() : far_median <= trimmed.Centre());
+  if (far_face) far = far_median;
+  return body_above ? Span{face, far} : Span{far, face};
 }
 
 // Along one horizontal axis: the centre, and the extent, where it was seen; where it was not
 // (one face seen from the front), the face is the near side of a box `assumed_extent` deep.
 double AxisCentre(const std::vector<double>& values, double viewpoint, double assumed_extent,
                   bool side_seen, const OriginOptions& options, double* extent, bool* seen) {
-  const Span span = Trimmed(values, options.trim_share);
+  const Span span = FaceAwareSpan(values, options);
   *seen = side_seen && span.Extent() >= options.min_seen_extent_m;
   if (*seen || assumed_extent <= span.Extent()) {
     *extent = span.Extent();
@@ -86,6 +185,11 @@ Vec3 UpOf(const std::optional<GroundPlane>& floor) {
 }
 
 }  // namespace
+
+HeadingFit BoxHeading(const std::vector<Vec2>& footprint, const OriginOptions& options) {
+  if (footprint.empty()) throw std::invalid_argument("BoxHeading: no points");
+  return SearchHeading(footprint, options);
+}
 
 std::vector<Vec3> CorePoints(const std::vector<Vec3>& points_ref, const Vec3& up,
                              const OriginOptions& options) {
@@ -132,6 +236,10 @@ std::string OriginOptions::Check() const {
   if (min_side_views < 0) return "min_side_views must be >= 0";
   if (!(core_min_radius_m >= 0)) return "core_min_radius_m must be >= 0";
   if (!(side_tolerance_m > 0)) return "side_tolerance_m must be > 0";
+  if (!(face_band_m > 0)) return "face_band_m must be > 0";
+  if (!(face_share > 0 && face_share <= 1)) return "face_share must be in (0, 1]";
+  if (!(surface_gap_m > 0)) return "surface_gap_m must be > 0";
+  if (!(stray_share >= 0 && stray_share <= 1)) return "stray_share must be in [0, 1]";
   return "";
 }
 
@@ -170,7 +278,7 @@ ObjectShape BoxCentre(const std::vector<Vec3>& points_ref, const std::vector<Vec
     footprint.emplace_back(e1.dot(p), e2.dot(p));
     heights.push_back(up.dot(p));
   }
-  const double yaw = BestHeading(footprint, options);
+  const double yaw = BoxHeading(footprint, options).heading_rad;
   const Vec3 x_axis = std::cos(yaw) * e1 + std::sin(yaw) * e2, y_axis = up.cross(x_axis);
   std::vector<double> along, across;
   for (const Vec3& p : body) along.push_back(x_axis.dot(p)), across.push_back(y_axis.dot(p));
@@ -183,8 +291,8 @@ ObjectShape BoxCentre(const std::vector<Vec3>& points_ref, const std::vector<Vec
     viewpoint += v / double(cameras.size());
     cameras_along.push_back(x_axis.dot(v)), cameras_across.push_back(y_axis.dot(v));
   }
-  const Span along_span = Trimmed(along, options.trim_share);
-  const Span across_span = Trimmed(across, options.trim_share);
+  const Span along_span = FaceAwareSpan(along, options);
+  const Span across_span = FaceAwareSpan(across, options);
   ObjectShape shape;
   shape.points = int(body.size());
   // The extent along x shows on the faces at the ends of y, seen from beyond them; and so on.
@@ -197,11 +305,11 @@ ObjectShape BoxCentre(const std::vector<Vec3>& points_ref, const std::vector<Vec
   double cz = 0;
   if (floor) {
     // Standing on the floor: from height 0 (up.p = -offset) to the top of the points.
-    const double top = Quantile(heights, 1 - options.trim_share) + floor->offset;
+    const double top = FaceAwareSpan(heights, options).hi + floor->offset;
     shape.extent_m.z() = top;
     cz = 0.5 * top - floor->offset;
   } else {
-    const Span span = Trimmed(heights, options.trim_share);
+    const Span span = FaceAwareSpan(heights, options);
     shape.extent_m.z() = span.Extent();
     cz = span.Centre();
   }

@@ -25,8 +25,8 @@ OriginMethod ParseOriginMethod(const std::string& name);
 
 struct OriginOptions {
   double voxel_m = 0.05;           // surface_centroid: the voxel grid's cell [m]
-  double trim_share = 0.02;        // box_centre: this share of the points at each end of an axis
-                                   // is left out of its extent (outliers, depth noise) [share]
+  double trim_share = 0.01;        // box_centre: this share of the points at each end of an axis
+                                   // is left out of its extent (outliers, noise) [share]
   double min_seen_extent_m = 0.2;  // box_centre: a horizontal extent below this is one face seen
                                    // from the front: its depth was never seen [m]
   int min_side_views = 3;          // box_centre: nor was it unless at least this many viewpoints
@@ -34,13 +34,24 @@ struct OriginOptions {
   double yaw_step_deg = 1;          // box_centre: the search step of the box's heading [deg]
   double side_tolerance_m = 0.05;   // box_centre: the spread of the points about the box's sides
                                     // when its heading is chosen (depth noise) [m]
-  double core_factor = 3;           // points farther (across the floor) from the points' median
+  double core_factor = 5;           // points farther (across the floor) from the points' median
                                     // than this many times their median distance to it are
-                                    // strays (mislabelled background), left out [ratio]
+                                    // strays (mislabelled background), left out; a box seen from
+                                    // one face has its far corners up to 4.5 times away [ratio]
   double core_min_radius_m = 0.3;   // but points within this of the median always count [m]
   double floor_clearance_m = 0.03;  // box_centre: points this close to the floor are left out
                                     // (floor points taken for the body) [m]
-  std::string Check() const;        // empty when valid
+  double face_band_m = 0.2;    // box_centre: a face seen from the front piles its points up within
+                               // this along its normal (its depth noise): the pile's median is
+                               // the face, not the pile's noisy ends [m]
+  double face_share = 0.3;     // box_centre: a pile holding at least this share of the points
+                               // of an axis is a face [share]
+  double surface_gap_m = 0.1;  // box_centre: outward from a face (or from the median), the points
+                               // along an axis end at the first gap wider than this (a body's
+                               // surface is contiguous; farther points are strays) [m]
+  double stray_share = 0.1;    // box_centre: but only a gap with at most this share of the
+                               // side's points beyond it (a sparse body has gaps too) [share]
+  std::string Check() const;   // empty when valid
 };
 
 // The body frame found: ref_from_object, and for box_centre the box.
@@ -52,6 +63,17 @@ struct ObjectShape {
   bool seen_x = false, seen_y = false;
   int points = 0;  // points used
 };
+
+// The heading (about up) at which footprint points lie closest to the sides of their box (a
+// Gaussian form of the closeness criterion of L-shape fitting, Zhang et al. 2017, with spread
+// side_tolerance_m, searched in yaw_step_deg steps): a box shows its faces, so its points line
+// its sides.
+struct HeadingFit {
+  double heading_rad = 0;  // from the footprint's first axis, in [0, pi/2) [rad]
+  double fit = 0;          // the points' mean closeness to the sides (1: all on them) [0..1]
+};
+// Throws std::invalid_argument for no points.
+HeadingFit BoxHeading(const std::vector<Vec2>& footprint, const OriginOptions& options);
 
 // The q-quantile (0..1) of `values` (not empty), reordering them partly (nth_element).
 double QuantileInPlace(std::vector<double>& values, double q);

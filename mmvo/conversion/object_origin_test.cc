@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <stdexcept>
 
 namespace mmvo {
@@ -105,11 +106,75 @@ TEST(BoxCentre, FloorPointsAndOutliersAreLeftOut) {
   for (int i = 0; i < 600; ++i) {
     points.emplace_back(3.0 + 0.001 * i, -0.5, 9.0);  // mislabelled background, far off (2 %)
   }
-  OriginOptions options;  // the default trim: 2 % at each end
+  OriginOptions options;  // the default trim: 1 % at each end
   const ObjectShape shape = BoxCentre(points, RightViews(), kFloor, options);
-  // The strays are left out of the core; the trim shortens the extents by 4 % of the points'
+  // The strays are left out of the core; the trim shortens the extents by 2 % of the points'
   // span, about as much on both sides.
   EXPECT_LT((shape.ref_from_object.translation() - kCentre).norm(), 0.04);
+}
+
+// The near face with depth noise (sigma 6 cm, as at 4 m), and the right side seen from afar:
+// one point in 10 of its grid, 7 % of all points.
+std::vector<Vec3> NoisyFaceAndSparseSide() {
+  std::mt19937 random(7);
+  std::normal_distribution<double> depth_noise(0, 0.06);
+  std::vector<Vec3> points;
+  for (Vec3 p : NearFace()) {
+    p.z() += depth_noise(random);
+    points.push_back(p);
+  }
+  for (int i = 0; i <= 70; ++i) {
+    for (int j = 0; j <= 170; j += 10) {
+      points.emplace_back(kCentre.x() + kWidth / 2, 1.0 - kHeight * j / 170,
+                          kCentre.z() - kDepth / 2 + kDepth * i / 70);
+    }
+  }
+  return points;
+}
+
+TEST(BoxCentre, ANoisyFaceSeenFromTheFrontIsThePilesMedian) {
+  const ObjectShape shape = BoxCentre(NoisyFaceAndSparseSide(), RightViews(), kFloor, {});
+  EXPECT_TRUE(shape.seen_x && shape.seen_y);
+  EXPECT_LT((shape.ref_from_object.translation() - kCentre).norm(), 0.02);
+  EXPECT_NEAR(std::min(shape.extent_m.x(), shape.extent_m.y()), kDepth, 0.03);
+  // Without the pile (every axis trimmed at its ends), the noise in front of the face and the
+  // trim of the sparse side put the centre more than 5 cm short.
+  OriginOptions no_faces;
+  no_faces.face_share = 1;
+  const ObjectShape trimmed = BoxCentre(NoisyFaceAndSparseSide(), RightViews(), kFloor, no_faces);
+  EXPECT_GT((trimmed.ref_from_object.translation() - kCentre).norm(), 0.05);
+}
+
+TEST(BoxCentre, StraysBeyondAGapAreLeftOut) {
+  std::vector<Vec3> points = TwoFaces();
+  for (int i = 0; i < 400; ++i) {  // mislabelled points 0.3-0.7 m behind the box (1.4 %)
+    points.emplace_back(kCentre.x() + 0.001 * i, 0.5, kCentre.z() + kDepth / 2 + 0.3 + 0.001 * i);
+  }
+  const ObjectShape shape = BoxCentre(points, RightViews(), kFloor, Exact());
+  // Within a millimetre: the strays tip the interpolated heading by a few thousandths of a degree.
+  EXPECT_LT((shape.ref_from_object.translation() - kCentre).norm(), 1e-3);
+  OriginOptions no_gap = Exact();
+  no_gap.surface_gap_m = 10;
+  const ObjectShape with_strays = BoxCentre(points, RightViews(), kFloor, no_gap);
+  EXPECT_GT(with_strays.ref_from_object.translation().z() - kCentre.z(), 0.3);
+}
+
+TEST(BoxCentre, ASparseBodysGapsAreNotStrays) {
+  // The near face, and the right side seen in columns 0.175 m apart (wider than the gap rule's
+  // 0.1 m): most of the side's points lie beyond each gap, so they are the body's.
+  std::vector<Vec3> points = NearFace();
+  for (int i = 0; i <= 4; ++i) {
+    for (int j = 0; j <= 170; ++j) {
+      points.emplace_back(kCentre.x() + kWidth / 2, 1.0 - kHeight * j / 170,
+                          kCentre.z() - kDepth / 2 + kDepth * i / 4);
+    }
+  }
+  const ObjectShape shape = BoxCentre(points, RightViews(), kFloor, Exact());
+  EXPECT_NEAR(std::min(shape.extent_m.x(), shape.extent_m.y()), kDepth, 1e-9);
+  OriginOptions every_gap = Exact();
+  every_gap.stray_share = 1;  // any gap ends the body
+  const ObjectShape cut = BoxCentre(points, RightViews(), kFloor, every_gap);
+  EXPECT_NE(cut.seen_x, cut.seen_y) << "the depth cut to one column: not seen, taken as square";
 }
 
 TEST(BoxCentre, WithoutAFloorTheBoxSpansThePointsHeights) {
@@ -153,6 +218,12 @@ TEST(ObjectOrigin, BadInputIsRejected) {
   EXPECT_NE(o.Check(), "");
   o = {};
   o.yaw_step_deg = 0;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.face_share = 0;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.surface_gap_m = 0;
   EXPECT_NE(o.Check(), "");
   EXPECT_EQ(OriginOptions{}.Check(), "");
 }

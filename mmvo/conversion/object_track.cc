@@ -63,6 +63,15 @@ std::string ObjectTrackOptions::Check() const {
     return "motion_prior_rotation_deg and motion_prior_position_m must both be > 0, or both 0";
   }
   if (motion_prior_window < 1) return "motion_prior_window must be >= 1";
+  if (face_heading_min_points < 3) return "face_heading_min_points must be >= 3";
+  if (!(face_heading_min_fit >= 0 && face_heading_min_fit <= 1)) {
+    return "face_heading_min_fit must be in [0, 1]";
+  }
+  if (!(face_heading_min_sigma_deg > 0)) return "face_heading_min_sigma_deg must be > 0";
+  if (!(face_heading_drift_deg > 0)) return "face_heading_drift_deg must be > 0";
+  if (!(face_heading_huber > 0)) return "face_heading_huber must be > 0";
+  if (!(face_heading_jump_deg >= 0)) return "face_heading_jump_deg must be >= 0";
+  if (!(face_heading_turn_accel_deg_s2 >= 0)) return "face_heading_turn_accel_deg_s2 must be >= 0";
   if (!(gate_margin_m >= 0)) return "gate_margin_m must be >= 0";
   if (!(on_floor_max_tilt_deg >= 0 && on_floor_max_tilt_deg <= 180)) {
     return "on_floor_max_tilt_deg must be in [0, 180]";
@@ -257,6 +266,12 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       segments_.back().started = true;
       anchored_ = true;
       Record(frame, r.ref_from_cam, world_from_cam, true);
+      // The map starts from all of the frame's stereo points of the body.
+      std::vector<int> started_from;
+      for (size_t i = 0; i < usable.size(); ++i) {
+        if (usable[i]) started_from.push_back(int(i));
+      }
+      poses_.back().faces = Faces(frame, started_from, world_from_cam, floor_in_cam);
       return true;
     }
     std::optional<Pose3> found_at;
@@ -286,11 +301,94 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
     }
     anchored_ = true;
     Record(frame, r.ref_from_cam, world_from_cam, r.keyframe);
+    poses_.back().faces = Faces(frame, r.inlier_features, world_from_cam, floor_in_cam);
+    // The second pose of a segment is the first against its map, whose turn may be off by what
+    // the first frame's points leave open; a pose found again, by what the match leaves open.
+    poses_.back().jumped = found_at || poses_.size() == size_t(segments_.back().first_pose) + 2;
     return true;
   }();
   if (!tracked && !segments_.empty()) ++stats_.gaps;
   stats_.ms += MsSince(start);
   return tracked;
+}
+
+std::optional<FaceHeading> ObjectTrack::Faces(
+    const StereoFrame& frame, const std::vector<int>& features, const Pose3& world_from_cam,
+    const std::optional<GroundPlane>& floor_in_cam) const {
+  if (!options_.face_heading || !floor_in_cam) return std::nullopt;
+  std::vector<Vec3> points_world;
+  std::vector<double> sigmas_z;
+  for (int i : features) {
+    const FrameFeature& feature = frame.features[size_t(i)];
+    if (!feature.HasStereo()) continue;
+    points_world.push_back(world_from_cam * feature.point_cam);
+    sigmas_z.push_back(feature.sigma_z_m);
+  }
+  if (points_world.empty()) return std::nullopt;
+  return MeasureFaceHeading(points_world, QuantileInPlace(sigmas_z, 0.5),
+                            world_from_cam.linear() * floor_in_cam->up.normalized(),
+                            options_.origin, options_.face_heading_min_points,
+                            options_.face_heading_min_fit);
+}
+
+std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajectory,
+                                                     const std::vector<size_t>& pose_index,
+                                                     size_t first, size_t end,
+                                                     const Vec3& up) const {
+  const double min_sigma = options_.face_heading_min_sigma_deg * M_PI / 180;
+  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  std::vector<OffsetSample> samples;
+  std::optional<double> last_offset;
+  for (size_t i = first; i < end; ++i) {
+    const Pose3& pose = trajectory[i].pose;
+    const ObjectPose& tracked = poses_[pose_index[i]];
+    OffsetSample sample{trajectory[i].time_s, std::nullopt, 0, tracked.jumped};
+    // The turn about up of the pose's x axis, unwrapped along the segment.
+    const Vec3 x = pose.linear().col(0);
+    const double yaw = std::atan2(e2.dot(x), e1.dot(x));
+    sample.odometry_yaw_rad =
+        samples.empty() ? yaw
+                        : samples.back().odometry_yaw_rad +
+                              std::remainder(yaw - samples.back().odometry_yaw_rad, 2 * M_PI);
+    if (tracked.faces) {
+      // Continued from the last offset: the odometry may drift past an eighth of a turn.
+      sample.offset_rad = HeadingOffset(pose.linear(), *tracked.faces, up);
+      if (last_offset) sample.offset_rad = NearestQuarter(*sample.offset_rad, *last_offset);
+      last_offset = sample.offset_rad;
+      sample.sigma_rad = std::max(tracked.faces->sigma_rad, min_sigma);
+    }
+    samples.push_back(sample);
+  }
+  return samples;
+}
+
+void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,
+                                const std::vector<bool>& on_floor, bool online) const {
+  OffsetModel model;
+  model.drift_rad_per_sqrt_s = options_.face_heading_drift_deg * M_PI / 180;
+  model.jump_rad = options_.face_heading_jump_deg * M_PI / 180;
+  model.huber_sigmas = options_.face_heading_huber;
+  model.turn_accel_rad_s2 = options_.face_heading_turn_accel_deg_s2 * M_PI / 180;
+  // One segment at a time: each has body axes of its own.
+  for (size_t first = 0, end = 0; first < trajectory->size(); first = end) {
+    const int segment = poses_[pose_index[first]].segment;
+    while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
+    if (!on_floor[size_t(segment)]) continue;
+    const Segment& s = segments_[size_t(segment)];
+    const Vec3 up =
+        (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
+    const std::vector<std::optional<double>> turns =
+        SmoothOffsets(OffsetSamples(*trajectory, pose_index, first, end, up), model, online);
+    for (size_t i = first; i < end; ++i) {
+      if (!turns[i - first]) continue;
+      // About the frame's points where it has them: those were seen where they are, and the
+      // body turned about them; else about the body's origin.
+      Pose3& pose = (*trajectory)[i].pose;
+      const std::optional<FaceHeading>& faces = poses_[pose_index[i]].faces;
+      pose = TurnAbout(pose, up, *turns[i - first],
+                       faces ? faces->centroid_world : Vec3(pose.translation()));
+    }
+  }
 }
 
 ObjectShape ObjectTrack::FinalShape(int segment, OriginMethod method) const {
@@ -324,6 +422,7 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
   }
   const std::vector<bool> on_floor = OnFloorSegments();
   Trajectory trajectory;
+  std::vector<size_t> pose_index;  // per trajectory pose, its poses_ entry
   int last_segment = -1;
   Mat3 continuation = Mat3::Identity();  // the segment's turn of the body axes
   for (const ObjectPose& p : poses_) {
@@ -358,7 +457,11 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
                                   world_from_start_ref.linear() * segment.floor_ref->up);
     }
     trajectory.push_back({p.time_s, world_from_object});
+    pose_index.push_back(size_t(&p - poses_.data()));
     last_segment = p.segment;
+  }
+  if (options_.face_heading && method == OriginMethod::kBoxCentre) {
+    TurnOntoFaces(&trajectory, pose_index, on_floor, online);
   }
   return trajectory;
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mmvo/conversion/face_heading.h"
 #include "mmvo/conversion/object_origin.h"
 #include "mmvo/io/trajectory.h"
 #include "mmvo/odometry/stereo_odometry.h"
@@ -52,7 +53,21 @@ struct ObjectTrackOptions {
   double on_floor_max_tilt_deg = 15;  // but a segment whose estimate tilted farther than this
                                       // (90th percentile of its poses) is taken as not on the
                                       // floor (tumbling) and keeps six degrees of freedom [deg]
-  std::string Check() const;          // empty when valid
+  // The heading of the faces (face_heading.h): each frame's tracked stereo points, in the ground
+  // frame, give the box's heading up to a quarter turn; a smoother of its differences from the
+  // odometry's turns the box_centre poses of segments on the floor onto it.
+  bool face_heading = true;
+  int face_heading_min_points = 30;         // a frame with fewer points gives no heading
+  double face_heading_min_fit = 0.5;        // nor one whose points line a box's sides worse [0..1]
+  double face_heading_min_sigma_deg = 0.3;  // a heading is never taken as surer than this [deg]
+  double face_heading_drift_deg = 5;  // the odometry's turn drifts as a random walk of this much
+                                      // per square root of a second [deg/sqrt(s)]
+  double face_heading_jump_deg = 10;  // and may jump by this much where the pose jumped [deg]
+  double face_heading_turn_accel_deg_s2 = 100;  // offline, a body's turn rate changes by about
+                                                // this much per second (0: free) [deg/s^2]
+  double face_heading_huber = 3;                // a heading farther than this many sigmas from the
+                                                // smoother's prediction pulls it no harder [sigmas]
+  std::string Check() const;                    // empty when valid
 };
 
 // One frame tracked: where the body's reference frame was, and the body frame each method
@@ -61,7 +76,10 @@ struct ObjectPose {
   double time_s = 0;
   int segment = 0;
   Pose3 world_from_ref = Pose3::Identity();
-  ObjectShape online[2];  // per OriginMethod (no points: none known yet)
+  ObjectShape online[2];             // per OriginMethod (no points: none known yet)
+  std::optional<FaceHeading> faces;  // the faces of the frame's tracked points (face_heading)
+  bool jumped = false;  // the odometry's turn may have jumped since the pose before: the second
+                        // pose of a segment (the first against its map), or one found again
 };
 
 struct ObjectTrackStats {
@@ -122,6 +140,18 @@ class ObjectTrack {
   void Record(const StereoFrame& frame, const Pose3& ref_from_cam, const Pose3& world_from_cam,
               bool keyframe);
   std::vector<Vec3> Points(const Segment& segment) const;
+  // The faces of the frame's tracked stereo points (none without a floor or enough points).
+  std::optional<FaceHeading> Faces(const StereoFrame& frame, const std::vector<int>& features,
+                                   const Pose3& world_from_cam,
+                                   const std::optional<GroundPlane>& floor_in_cam) const;
+  // The offsets of trajectory poses [first, end) (one segment) from their faces, about `up`.
+  std::vector<OffsetSample> OffsetSamples(const Trajectory& trajectory,
+                                          const std::vector<size_t>& pose_index, size_t first,
+                                          size_t end, const Vec3& up) const;
+  // Turns the box_centre poses of segments on the floor onto the faces' heading; `pose_index`
+  // gives the poses_ entry of each trajectory pose.
+  void TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,
+                     const std::vector<bool>& on_floor, bool online) const;
   ObjectShape Shape(const Segment& segment, OriginMethod method) const;
 
   StereoRig rig_;

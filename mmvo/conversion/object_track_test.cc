@@ -225,7 +225,13 @@ TEST(ObjectTrack, AnotherMoverUnderTheLabelIsLeftOut) {
 TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
-  ObjectTrack track(StereoRig{}, ObjectTrackOptions{});
+  // The odometry's chain across the gap, exact: without the faces' heading, whose few points
+  // per frame give headings to a tenth of a degree (checked below).
+  ObjectTrackOptions options;
+  options.face_heading = false;
+  ObjectTrack track(StereoRig{}, options);
+  ObjectTrackOptions with_faces;
+  ObjectTrack faces_track(StereoRig{}, with_faces);
   std::vector<int> with_pose;
   for (int i = 0; i < 80; ++i) {
     const bool hidden = i >= 30 && i < 45;  // behind something for half a second
@@ -233,6 +239,7 @@ TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
     std::vector<uint8_t> usable(s.labels.size());
     for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
     if (track.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) with_pose.push_back(i);
+    faces_track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
   }
   EXPECT_EQ(track.stats().gaps, 15);
   EXPECT_EQ(track.stats().relocalisations, 1);
@@ -245,6 +252,10 @@ TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
       WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
   EXPECT_LT(position, 0.02);
   EXPECT_LT(rotation, 1e-3);
+  const auto [faces_position, faces_rotation] =
+      WorstError(faces_track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
+  EXPECT_LT(faces_position, 0.02);
+  EXPECT_LT(faces_rotation, 0.3 * M_PI / 180) << "the heading's floor sigma";
 }
 
 TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
@@ -278,6 +289,15 @@ TEST(ObjectTrackOptions, BadValuesAreRejected) {
   EXPECT_NE(o.Check(), "");
   o = {};
   o.on_floor_max_tilt_deg = -1;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.face_heading_min_fit = 1.5;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.face_heading_drift_deg = 0;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.face_heading_turn_accel_deg_s2 = -1;
   EXPECT_NE(o.Check(), "");
   ObjectTrackerOptions t;
   t.origin = "middle";

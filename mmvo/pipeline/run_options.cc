@@ -64,6 +64,14 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.track.motion_prior_window", &t.motion_prior_window},
       {"objects.track.on_floor", &t.on_floor},
       {"objects.track.on_floor_max_tilt_deg", &t.on_floor_max_tilt_deg},
+      {"objects.track.face_heading", &t.face_heading},
+      {"objects.track.face_heading_min_points", &t.face_heading_min_points},
+      {"objects.track.face_heading_min_fit", &t.face_heading_min_fit},
+      {"objects.track.face_heading_min_sigma_deg", &t.face_heading_min_sigma_deg},
+      {"objects.track.face_heading_drift_deg", &t.face_heading_drift_deg},
+      {"objects.track.face_heading_jump_deg", &t.face_heading_jump_deg},
+      {"objects.track.face_heading_huber", &t.face_heading_huber},
+      {"objects.track.face_heading_turn_accel_deg_s2", &t.face_heading_turn_accel_deg_s2},
       {"objects.track.min_landmark_found", &t.min_landmark_found},
       {"objects.track.relocalise_max_distance", &t.relocalise_max_distance},
       {"objects.track.relocalise_ratio", &t.relocalise_ratio},
@@ -82,6 +90,10 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.track.origin.core_min_radius_m", &t.origin.core_min_radius_m},
       {"objects.track.origin.floor_clearance_m", &t.origin.floor_clearance_m},
       {"objects.track.origin.side_tolerance_m", &t.origin.side_tolerance_m},
+      {"objects.track.origin.face_band_m", &t.origin.face_band_m},
+      {"objects.track.origin.face_share", &t.origin.face_share},
+      {"objects.track.origin.surface_gap_m", &t.origin.surface_gap_m},
+      {"objects.track.origin.stray_share", &t.origin.stray_share},
   };
   fields->insert(fields->end(), objects.begin(), objects.end());
   AddOdometryFields("objects.track.odometry.", t.odometry, fields);

@@ -1,0 +1,179 @@
+#include "mmvo/conversion/face_heading.h"
+
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+
+namespace mmvo {
+namespace {
+
+// `angle` wrapped to [-pi/4, pi/4): a box's heading is known up to a quarter turn.
+double WrapQuarter(double angle) {
+  const double quarter = M_PI / 2;
+  return angle - quarter * std::floor((angle + quarter / 2) / quarter);
+}
+
+}  // namespace
+
+std::optional<FaceHeading> MeasureFaceHeading(const std::vector<Vec3>& points_world,
+                                              double sigma_z_m, const Vec3& up,
+                                              const OriginOptions& options, int min_points,
+                                              double min_fit) {
+  if (int(points_world.size()) < min_points || points_world.empty()) return std::nullopt;
+  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  std::vector<Vec2> footprint;
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& p : points_world) {
+    footprint.emplace_back(e1.dot(p), e2.dot(p));
+    centroid += p / double(points_world.size());
+  }
+  const HeadingFit fit = BoxHeading(footprint, options);
+  if (fit.fit < min_fit) return std::nullopt;
+  FaceHeading faces;
+  faces.direction_world = std::cos(fit.heading_rad) * e1 + std::sin(fit.heading_rad) * e2;
+  faces.centroid_world = centroid;
+  faces.fit = fit.fit;
+  faces.points = int(points_world.size());
+  const Vec2 centre(e1.dot(centroid), e2.dot(centroid));
+  double spread = 0;
+  for (const Vec2& f : footprint) spread += (f - centre).squaredNorm() / double(footprint.size());
+  faces.sigma_rad = sigma_z_m / std::sqrt(double(faces.points) * std::max(spread, 1e-6));
+  return faces;
+}
+
+double NearestQuarter(double angle, double reference) {
+  return reference + WrapQuarter(angle - reference);
+}
+
+double HeadingOffset(const Mat3& world_R_object, const FaceHeading& faces, const Vec3& up) {
+  const Vec3 x = world_R_object.col(0);
+  const Vec3 x_floor = x - up.dot(x) * up;
+  const double angle =
+      std::atan2(up.dot(x_floor.cross(faces.direction_world)), x_floor.dot(faces.direction_world));
+  return WrapQuarter(angle);
+}
+
+namespace {
+
+// The forward Kalman filter (online): the filtered offset per sample from the first offset on.
+std::vector<std::optional<double>> FilterOffsets(const std::vector<OffsetSample>& samples,
+                                                 const OffsetModel& model) {
+  std::vector<std::optional<double>> filtered(samples.size());
+  bool any = false;
+  double x = 0, p = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (any) {
+      const double dt = std::max(0.0, samples[i].time_s - samples[i - 1].time_s);
+      p += model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * dt;
+      if (samples[i].jumped) p += model.jump_rad * model.jump_rad;
+    }
+    const OffsetSample& sample = samples[i];
+    if (sample.offset_rad) {
+      double r = sample.sigma_rad * sample.sigma_rad;
+      if (!any) {
+        x = *sample.offset_rad, p = r, any = true;
+      } else {
+        const double innovation = *sample.offset_rad - x;
+        const double spread = std::sqrt(p + r);
+        // Huber: beyond huber_sigmas, the measurement's variance grows so that its pull on the
+        // mean stays that of one at the bound.
+        if (std::abs(innovation) > model.huber_sigmas * spread) {
+          r = (p + r) * std::abs(innovation) / (model.huber_sigmas * spread) - p;
+        }
+        const double gain = p / (p + r);
+        x += gain * innovation;
+        p *= 1 - gain;
+      }
+    }
+    if (any) filtered[i] = x;
+  }
+  return filtered;
+}
+
+// Adds weight * (row . offsets - target)^2 to the normal equations (row: index -> coefficient).
+void AddResidual(const std::vector<std::pair<size_t, double>>& row, double target, double weight,
+                 std::vector<Eigen::Triplet<double>>* normal, Eigen::VectorXd* rhs) {
+  for (const auto& [i, a] : row) {
+    (*rhs)(long(i)) += weight * a * target;
+    for (const auto& [j, b] : row) normal->emplace_back(long(i), long(j), weight * a * b);
+  }
+}
+
+// The normal equations of the batch solution: the faces' residuals (with their Huber weights),
+// the random walk's steps and the changes of the body's turn rate.
+void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetModel& model,
+                       const std::vector<double>& face_weight, Eigen::SparseMatrix<double>* system,
+                       Eigen::VectorXd* rhs) {
+  const size_t n = samples.size();
+  std::vector<Eigen::Triplet<double>> normal;
+  *rhs = Eigen::VectorXd::Zero(long(n));
+  for (size_t i = 0; i < n; ++i) {
+    const OffsetSample& s = samples[i];
+    if (s.offset_rad) {
+      AddResidual({{i, 1}}, *s.offset_rad, face_weight[i] / (s.sigma_rad * s.sigma_rad), &normal,
+                  rhs);
+    }
+    if (i == 0) continue;
+    const double h1 = std::max(s.time_s - samples[i - 1].time_s, 1e-6);
+    const double step_variance = model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * h1 +
+                                 (s.jumped ? model.jump_rad * model.jump_rad : 0);
+    AddResidual({{i, 1}, {i - 1, -1}}, 0, 1 / step_variance, &normal, rhs);
+    if (i + 1 >= n || !(model.turn_accel_rad_s2 > 0)) continue;
+    // The body's turn rate (odometry's turn plus offset) changes little from one step to the
+    // next: (yaw[i+1] - yaw[i]) / h2 - (yaw[i] - yaw[i-1]) / h1, within accel (h1 + h2) / 2.
+    const double h2 = std::max(samples[i + 1].time_s - s.time_s, 1e-6);
+    const double odometry_change = (samples[i + 1].odometry_yaw_rad - s.odometry_yaw_rad) / h2 -
+                                   (s.odometry_yaw_rad - samples[i - 1].odometry_yaw_rad) / h1;
+    const double sigma = model.turn_accel_rad_s2 * (h1 + h2) / 2;
+    AddResidual({{i + 1, 1 / h2}, {i, -1 / h2 - 1 / h1}, {i - 1, 1 / h1}}, -odometry_change,
+                1 / (sigma * sigma), &normal, rhs);
+  }
+  *system = Eigen::SparseMatrix<double>(long(n), long(n));
+  system->setFromTriplets(normal.begin(), normal.end());
+}
+
+// The batch solution (offline): least squares over BuildOffsetSystem's terms, the faces' Huber
+// weights by five rounds of reweighting.
+std::vector<std::optional<double>> SolveOffsets(const std::vector<OffsetSample>& samples,
+                                                const OffsetModel& model) {
+  std::vector<double> face_weight(samples.size(), 1);
+  Eigen::VectorXd offsets;
+  for (int iteration = 0; iteration < 5; ++iteration) {
+    Eigen::SparseMatrix<double> system;
+    Eigen::VectorXd rhs;
+    BuildOffsetSystem(samples, model, face_weight, &system, &rhs);
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+    if (solver.info() != Eigen::Success) return FilterOffsets(samples, model);
+    offsets = solver.solve(rhs);
+    for (size_t i = 0; i < samples.size(); ++i) {
+      const OffsetSample& s = samples[i];
+      if (!s.offset_rad) continue;
+      const double residual = std::abs(offsets(long(i)) - *s.offset_rad);
+      const double bound = model.huber_sigmas * s.sigma_rad;
+      face_weight[i] = residual > bound ? bound / residual : 1;
+    }
+  }
+  std::vector<std::optional<double>> solved(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) solved[i] = offsets(long(i));
+  return solved;
+}
+
+}  // namespace
+
+std::vector<std::optional<double>> SmoothOffsets(const std::vector<OffsetSample>& samples,
+                                                 const OffsetModel& model, bool online) {
+  const bool any = std::any_of(samples.begin(), samples.end(),
+                               [](const OffsetSample& s) { return s.offset_rad.has_value(); });
+  if (!any) return std::vector<std::optional<double>>(samples.size());
+  return online ? FilterOffsets(samples, model) : SolveOffsets(samples, model);
+}
+
+Pose3 TurnAbout(const Pose3& pose, const Vec3& up, double angle_rad, const Vec3& pivot) {
+  const Mat3 turn = AxisAngle(up, angle_rad);
+  Pose3 turned = pose;
+  turned.linear() = turn * pose.linear();
+  turned.translation() = pivot + turn * (pose.translation() - pivot);
+  return turned;
+}
+
+}  // namespace mmvo
