@@ -133,8 +133,8 @@ TEST(Gate, ObjectsOfSequenceFive) {
 
 // The acceptance of issue 16 on the whole paper sequences (label paper, about 25 minutes): the
 // robot within the multi-motion bounds on all five, every mover of III-V within the objects'
-// (ObjectBounds' defaults). It fails today on the objects (docs/objects.md#figures lists by
-// how much); the bounds are the acceptance's and stay so.
+// (ObjectBounds' defaults). It fails today on IV's position and on V's movers
+// (docs/objects.md#figures lists by how much); the bounds are the acceptance's and stay so.
 void ExpectRobotAndObjectsWithin(const std::string& scenario, const std::vector<int>& movers) {
   const Evaluation e = SimulateRunEvaluate(scenario, -1);
   EXPECT_FALSE(e.robot.failed);
