@@ -156,11 +156,12 @@ Span FaceAwareSpan(const std::vector<double>& values, const OriginOptions& optio
   return body_above ? Span{face, far} : Span{far, face};
 }
 
-// Along one horizontal axis: the centre, and the extent, where it was seen; where it was not
-// (one face seen from the front), the face is the near side of a box `assumed_extent` deep.
-double AxisCentre(const std::vector<double>& values, double viewpoint, double assumed_extent,
-                  bool side_seen, const OriginOptions& options, double* extent, bool* seen) {
-  const Span span = FaceAwareSpan(values, options);
+// Along one horizontal axis (its FaceAwareSpan `span`): the centre, and the extent, where it was
+// seen; where it was not (one face seen from the front), the face is the near side of a box
+// `assumed_extent` deep.
+double AxisCentre(const std::vector<double>& values, const Span& span, double viewpoint,
+                  double assumed_extent, bool side_seen, const OriginOptions& options,
+                  double* extent, bool* seen) {
   *seen = side_seen && span.Extent() >= options.min_seen_extent_m;
   if (*seen || assumed_extent <= span.Extent()) {
     *extent = span.Extent();
@@ -296,22 +297,22 @@ ObjectShape BoxCentre(const std::vector<Vec3>& points_ref, const std::vector<Vec
   ObjectShape shape;
   shape.points = int(body.size());
   // The extent along x shows on the faces at the ends of y, seen from beyond them; and so on.
-  const double cx = AxisCentre(along, x_axis.dot(viewpoint), across_span.Extent(),
+  const double cx = AxisCentre(along, along_span, x_axis.dot(viewpoint), across_span.Extent(),
                                SideInView(across_span, cameras_across, options.min_side_views),
                                options, &shape.extent_m.x(), &shape.seen_x);
-  const double cy = AxisCentre(across, y_axis.dot(viewpoint), along_span.Extent(),
+  const double cy = AxisCentre(across, across_span, y_axis.dot(viewpoint), along_span.Extent(),
                                SideInView(along_span, cameras_along, options.min_side_views),
                                options, &shape.extent_m.y(), &shape.seen_y);
+  const Span height_span = FaceAwareSpan(heights, options);
   double cz = 0;
   if (floor) {
     // Standing on the floor: from height 0 (up.p = -offset) to the top of the points.
-    const double top = FaceAwareSpan(heights, options).hi + floor->offset;
+    const double top = height_span.hi + floor->offset;
     shape.extent_m.z() = top;
     cz = 0.5 * top - floor->offset;
   } else {
-    const Span span = FaceAwareSpan(heights, options);
-    shape.extent_m.z() = span.Extent();
-    cz = span.Centre();
+    shape.extent_m.z() = height_span.Extent();
+    cz = height_span.Centre();
   }
   Mat3 axes;
   axes << x_axis, y_axis, up;
