@@ -135,11 +135,9 @@ Span FaceAwareSpan(const std::vector<double>& values, const OriginOptions& optio
   const std::vector<double> above =
       ContiguousFrom(sorted[last], {sorted.begin() + long(last) + 1, sorted.end()},
                      options.surface_gap_m, options.stray_share);
-  // The body lies on the side the points reach farther; the other holds the face's noise.
-  const auto reach = [face](const std::vector<double>& side) {
-    return side.empty() ? 0.0 : std::abs(side.back() - face);
-  };
-  const bool body_above = reach(above) >= reach(below);
+  // The body lies on the side with more points; the other holds the face's noise (and strays,
+  // which can reach as far as the body does).
+  const bool body_above = above.size() >= below.size();
   std::vector<double> side = body_above ? above : below;
   if (side.empty()) return {face, face};
   std::sort(side.begin(), side.end());

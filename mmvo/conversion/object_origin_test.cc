@@ -159,6 +159,19 @@ TEST(BoxCentre, StraysBeyondAGapAreLeftOut) {
   EXPECT_GT(with_strays.ref_from_object.translation().z() - kCentre.z(), 0.3);
 }
 
+TEST(BoxCentre, StraysReachingFartherThanTheBodyDoNotTakeItsSide) {
+  // Mislabelled points in front of the near face, without a gap, reaching 0.75 m from it
+  // (farther than the box is deep): the body lies on the side with more points, behind it.
+  std::vector<Vec3> points = TwoFaces();
+  for (int i = 0; i < 300; ++i) {
+    points.emplace_back(kCentre.x(), 1.0 - 0.005 * i, kCentre.z() - kDepth / 2 - 0.0025 * (i + 1));
+  }
+  const ObjectShape shape = BoxCentre(points, RightViews(), kFloor, Exact());
+  // Within a few millimetres: the strays tip the interpolated heading a little.
+  EXPECT_LT((shape.ref_from_object.translation() - kCentre).norm(), 5e-3);
+  EXPECT_NEAR(std::min(shape.extent_m.x(), shape.extent_m.y()), kDepth, 5e-3);
+}
+
 TEST(BoxCentre, ASparseBodysGapsAreNotStrays) {
   // The near face, and the right side seen in columns 0.175 m apart (wider than the gap rule's
   // 0.1 m): most of the side's points lie beyond each gap, so they are the body's.

@@ -36,6 +36,13 @@ Vec3 MapCentroid(const LocalMap& map) {
 
 }  // namespace
 
+double DistanceBeyondBody(const Vec3& point_cam, double sigma_z_m, const Vec3& centre_cam,
+                          double radius_m) {
+  const Vec3 ray = point_cam.normalized();
+  const double slide = std::clamp((centre_cam - point_cam).dot(ray), -2 * sigma_z_m, 2 * sigma_z_m);
+  return (point_cam + slide * ray - centre_cam).norm() - radius_m;
+}
+
 OdometryOptions ObjectOdometryDefaults() {
   OdometryOptions o;
   o.min_matches_narrow = 20;    // the wide search when even a body's few points are not found
@@ -70,6 +77,9 @@ std::string ObjectTrackOptions::Check() const {
   if (!(face_heading_min_sigma_deg > 0)) return "face_heading_min_sigma_deg must be > 0";
   if (!(face_heading_drift_deg > 0)) return "face_heading_drift_deg must be > 0";
   if (!(face_heading_huber > 0)) return "face_heading_huber must be > 0";
+  if (!(face_heading_recentre_min_share >= 0 && face_heading_recentre_min_share <= 1)) {
+    return "face_heading_recentre_min_share must be in [0, 1]";
+  }
   if (!(face_heading_jump_deg >= 0)) return "face_heading_jump_deg must be >= 0";
   if (!(face_heading_turn_accel_deg_s2 >= 0)) return "face_heading_turn_accel_deg_s2 must be >= 0";
   if (!(gate_margin_m >= 0)) return "gate_margin_m must be >= 0";
@@ -185,8 +195,10 @@ int ObjectTrack::GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>*
   for (size_t f = 0; f < frame.features.size(); ++f) {
     const FrameFeature& feature = frame.features[f];
     if (!(*usable)[f] || !feature.HasStereo()) continue;
-    const double beyond = (feature.point_cam - centre_cam).norm() - radius;
-    if (beyond > options_.gate_margin_m + 2 * feature.sigma_z_m) (*usable)[f] = 0, ++gated;
+    if (DistanceBeyondBody(feature.point_cam, feature.sigma_z_m, centre_cam, radius) >
+        options_.gate_margin_m) {
+      (*usable)[f] = 0, ++gated;
+    }
   }
   return gated;
 }
@@ -210,7 +222,7 @@ void ObjectTrack::Record(const StereoFrame& frame, const Pose3& ref_from_cam,
   // The map's points as refined so far; a point culled from the map keeps its last position.
   for (const auto& [id, point] : segment.odometry->map().points()) {
     if (point.found >= options_.min_landmark_found) {
-      segment.landmarks[id] = {point.position_ref, point.descriptor};
+      segment.landmarks[id] = {point.position_ref, point.descriptor, int(poses_.size())};
     }
   }
   if (keyframe) {
@@ -391,6 +403,56 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   }
 }
 
+std::vector<std::optional<ObjectShape>> ObjectTrack::RecentreOnPoses(
+    Trajectory* trajectory, const std::vector<size_t>& pose_index,
+    const std::vector<bool>& on_floor) const {
+  std::vector<std::optional<ObjectShape>> refits(segments_.size());
+  std::vector<long> trajectory_of(poses_.size(), -1);  // per poses_ entry
+  for (size_t j = 0; j < pose_index.size(); ++j) trajectory_of[pose_index[j]] = long(j);
+  for (size_t s = 0; s < segments_.size(); ++s) {
+    const Segment& segment = segments_[s];
+    if (!on_floor[s] || segment.landmarks.empty() || segment.first_pose < 0) continue;
+    const long first = trajectory_of[size_t(segment.first_pose)];
+    if (first < 0) continue;
+    // The segment's points in the body frame as the final pose of the frame that last refined
+    // each places it: the map was built along the odometry, whose turn drifted, and the poses
+    // were turned onto the faces since. Only frames whose faces were measured: elsewhere the
+    // turn is the smoother's guess.
+    std::vector<Vec3> points_object;
+    for (const auto& [id, landmark] : segment.landmarks) {
+      const long j = landmark.pose >= 0 ? trajectory_of[size_t(landmark.pose)] : -1;
+      if (j < 0 || !poses_[size_t(landmark.pose)].faces) continue;
+      points_object.push_back((*trajectory)[size_t(j)].pose.inverse() *
+                              poses_[size_t(landmark.pose)].world_from_ref * landmark.position_ref);
+    }
+    if (double(points_object.size()) <
+        options_.face_heading_recentre_min_share * double(segment.landmarks.size())) {
+      continue;  // the refit would describe another part of the body than the map
+    }
+    // The floor and the cameras in the body frame, by the segment's first pose.
+    const Pose3 object_from_ref = (*trajectory)[size_t(first)].pose.inverse() *
+                                  poses_[size_t(segment.first_pose)].world_from_ref;
+    std::vector<Vec3> viewpoints_object;
+    for (const Vec3& v : segment.viewpoints_ref) viewpoints_object.push_back(object_from_ref * v);
+    ObjectShape refit = BoxCentre(points_object, viewpoints_object,
+                                  segment.floor_ref->In(object_from_ref), options_.origin);
+    const Vec3 shift = refit.ref_from_object.translation();
+    for (size_t j = 0; j < trajectory->size(); ++j) {
+      if (poses_[pose_index[j]].segment != int(s)) continue;
+      Pose3& pose = (*trajectory)[j].pose;
+      pose.translation() += pose.linear() * shift;
+    }
+    // Its extents along the body's axes (the refit's heading may be a quarter turn from them).
+    const Vec3 refit_x = refit.ref_from_object.linear().col(0);
+    if (std::abs(refit_x.y()) > std::abs(refit_x.x())) {
+      std::swap(refit.extent_m.x(), refit.extent_m.y());
+      std::swap(refit.seen_x, refit.seen_y);
+    }
+    refits[s] = refit;
+  }
+  return refits;
+}
+
 ObjectShape ObjectTrack::FinalShape(int segment, OriginMethod method) const {
   return Shape(segments_.at(size_t(segment)), method);
 }
@@ -414,6 +476,19 @@ std::vector<bool> ObjectTrack::OnFloorSegments() const {
 }
 
 Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
+  return BuildPoses(method, online, nullptr);
+}
+
+ObjectShape ObjectTrack::OutputShape(int segment) const {
+  std::vector<std::optional<ObjectShape>> recentred;
+  BuildPoses(OriginMethod::kBoxCentre, false, &recentred);
+  const std::optional<ObjectShape>& refit = recentred.at(size_t(segment));
+  return refit ? *refit : FinalShape(segment, OriginMethod::kBoxCentre);
+}
+
+Trajectory ObjectTrack::BuildPoses(OriginMethod method, bool online,
+                                   std::vector<std::optional<ObjectShape>>* recentred) const {
+  if (recentred) recentred->assign(segments_.size(), std::nullopt);
   std::vector<std::optional<Pose3>> final_ref_from_object;
   for (size_t s = 0; s < segments_.size(); ++s) {
     const ObjectShape shape = FinalShape(int(s), method);
@@ -462,6 +537,11 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
   }
   if (options_.face_heading && method == OriginMethod::kBoxCentre) {
     TurnOntoFaces(&trajectory, pose_index, on_floor, online);
+    if (!online && options_.face_heading_recentre) {
+      std::vector<std::optional<ObjectShape>> refits =
+          RecentreOnPoses(&trajectory, pose_index, on_floor);
+      if (recentred) *recentred = std::move(refits);
+    }
   }
   return trajectory;
 }

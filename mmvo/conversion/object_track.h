@@ -28,10 +28,10 @@ struct ObjectTrackOptions {
   OdometryOptions odometry = ObjectOdometryDefaults();
   int min_features = 10;       // a frame with fewer features of the label is a gap
   double gate_margin_m = 1.5;  // a feature of the label whose stereo point lies farther than this
-                               // (plus two depth sigmas) beyond the body's radius from its centre,
-                               // where the odometry expects the body in the frame, is not the
-                               // body's (another mover under its label) and is left out; 0: none
-                               // [m]
+                               // beyond the body's radius from its centre (DistanceBeyondBody:
+                               // two depth sigmas along its ray allowed), where the odometry
+                               // expects the body in the frame, is not the body's (another mover
+                               // under its label) and is left out; 0: none [m]
   int min_landmark_found = 3;  // a map point is one of the body's points once it was a pose
                                // inlier in this many frames (the others may be mislabelled)
   int relocalise_max_distance = 50;  // descriptor match to the body's points [bits]
@@ -67,8 +67,19 @@ struct ObjectTrackOptions {
                                                 // this much per second (0: free) [deg/s^2]
   double face_heading_huber = 3;                // a heading farther than this many sigmas from the
                                                 // smoother's prediction pulls it no harder [sigmas]
-  std::string Check() const;                    // empty when valid
+  // Offline, the box_centre origin of each segment on the floor is fitted again to its points
+  // as the turned poses place them (each by the frame that last refined it, among the frames
+  // whose faces were measured), when those are at least this share of its points.
+  bool face_heading_recentre = true;
+  double face_heading_recentre_min_share = 0.5;  // [0..1]
+  std::string Check() const;                     // empty when valid
 };
+
+// How far a stereo point lies beyond a body's sphere (centre, radius; negative: inside), where
+// its depth may be off by two sigmas along its ray: the point of that stretch nearest the
+// centre counts (across the ray a stereo point is sure to a few millimetres) [m].
+double DistanceBeyondBody(const Vec3& point_cam, double sigma_z_m, const Vec3& centre_cam,
+                          double radius_m);
 
 // One frame tracked: where the body's reference frame was, and the body frame each method
 // gave from the points known then (the online origins).
@@ -104,6 +115,9 @@ class ObjectTrack {
              const Pose3& world_from_cam, const std::optional<GroundPlane>& floor_in_cam);
   // The body frame of a segment from all the points it gathered.
   ObjectShape FinalShape(int segment, OriginMethod method) const;
+  // The box of a segment as the offline box_centre output placed it: the final shape, or its
+  // refit on the turned poses (face_heading_recentre), with extents along the body's axes.
+  ObjectShape OutputShape(int segment) const;
   // world_from_object per pose: with each pose's online origin, or with its segment's final one;
   // poses without one (a segment that kept no points; online, before the first) are left out.
   // A segment's body axes continue the orientation of the pose before it. With on_floor, the
@@ -119,6 +133,7 @@ class ObjectTrack {
   struct Landmark {
     Vec3 position_ref;
     Descriptor descriptor;
+    int pose = -1;  // the poses_ entry of the frame that last refined it
   };
   struct Segment {
     std::unique_ptr<StereoOdometry> odometry;
@@ -153,6 +168,15 @@ class ObjectTrack {
   void TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,
                      const std::vector<bool>& on_floor, bool online) const;
   ObjectShape Shape(const Segment& segment, OriginMethod method) const;
+  // Poses(), and with `recentred` the refit box of each segment (none where not refitted).
+  Trajectory BuildPoses(OriginMethod method, bool online,
+                        std::vector<std::optional<ObjectShape>>* recentred) const;
+  // Moves the box_centre origin of each segment on the floor to the centre of the box fitted to
+  // its points as the final poses place them (face_heading_recentre); returns the refits (in
+  // the body frame before the move).
+  std::vector<std::optional<ObjectShape>> RecentreOnPoses(Trajectory* trajectory,
+                                                          const std::vector<size_t>& pose_index,
+                                                          const std::vector<bool>& on_floor) const;
 
   StereoRig rig_;
   ObjectTrackOptions options_;

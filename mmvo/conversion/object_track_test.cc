@@ -222,6 +222,51 @@ TEST(ObjectTrack, AnotherMoverUnderTheLabelIsLeftOut) {
   }
 }
 
+TEST(ObjectTrack, RecentringOnTheTurnedPosesKeepsAnExactBoxInPlace) {
+  // Exact pixels: the map and the poses agree, so the box refitted to the points as the final
+  // poses place them is the box the map gave (a wrong chain of frames would move it).
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  ObjectTrackOptions fixed;
+  fixed.face_heading_recentre = false;
+  ObjectTrack track(StereoRig{}, ObjectTrackOptions{}), kept(StereoRig{}, fixed);
+  for (int i = 0; i < 90; ++i) {
+    const Scene s = Observe(corridor, boxes, {0.0}, i);
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+    kept.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+  }
+  const Trajectory recentred = track.Poses(OriginMethod::kBoxCentre, false);
+  const Trajectory fitted = kept.Poses(OriginMethod::kBoxCentre, false);
+  ASSERT_EQ(recentred.size(), fitted.size());
+  for (size_t k = 0; k < recentred.size(); ++k) {
+    ASSERT_LT((recentred[k].pose.translation() - fitted[k].pose.translation()).norm(), 2e-3);
+  }
+  EXPECT_LT(WorstError(recentred, 0.0, 0).first, 0.01);
+  // The box as the output placed it: its extents along the body's axes.
+  const ObjectShape shape = track.OutputShape(0);
+  const ObjectShape final_shape = kept.FinalShape(0, OriginMethod::kBoxCentre);
+  EXPECT_LT((shape.extent_m - final_shape.extent_m).norm(), 0.01);
+  EXPECT_NEAR(shape.extent_m.z(), 1.0, 0.01);
+  EXPECT_NEAR(shape.extent_m.x(), 0.6, 0.01);
+  EXPECT_NEAR(shape.extent_m.y(), 0.6, 0.01);
+}
+
+TEST(DistanceBeyondBody, TheDepthMaySlideAlongTheRayOnly) {
+  const Vec3 centre(0, 0, 6);  // a body 6 m ahead, 0.5 m in radius
+  // 1.5 m beyond it along the ray, with a depth sigma of 0.3 m: 0.6 m of it may be noise.
+  EXPECT_NEAR(DistanceBeyondBody(Vec3(0, 0, 7.5), 0.3, centre, 0.5), 1.0 - 0.6, 1e-12);
+  EXPECT_NEAR(DistanceBeyondBody(Vec3(0, 0, 4.5), 0.3, centre, 0.5), 1.0 - 0.6, 1e-12);
+  // Within two sigmas: on the body's centre.
+  EXPECT_NEAR(DistanceBeyondBody(Vec3(0, 0, 6.4), 0.3, centre, 0.5), -0.5, 1e-12);
+  // 1.5 m across the ray: no depth error brings it nearer than the ray passes the centre.
+  const Vec3 across(1.5, 0, 6);
+  const double passes = (centre - centre.dot(across.normalized()) * across.normalized()).norm();
+  EXPECT_NEAR(DistanceBeyondBody(across, 0.3, centre, 0.5), passes - 0.5, 1e-12);
+  EXPECT_GT(DistanceBeyondBody(across, 0.3, centre, 0.5), 0.9);
+}
+
 TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
@@ -298,6 +343,9 @@ TEST(ObjectTrackOptions, BadValuesAreRejected) {
   EXPECT_NE(o.Check(), "");
   o = {};
   o.face_heading_turn_accel_deg_s2 = -1;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.face_heading_recentre_min_share = 1.5;
   EXPECT_NE(o.Check(), "");
   ObjectTrackerOptions t;
   t.origin = "middle";

@@ -72,6 +72,8 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.track.face_heading_jump_deg", &t.face_heading_jump_deg},
       {"objects.track.face_heading_huber", &t.face_heading_huber},
       {"objects.track.face_heading_turn_accel_deg_s2", &t.face_heading_turn_accel_deg_s2},
+      {"objects.track.face_heading_recentre", &t.face_heading_recentre},
+      {"objects.track.face_heading_recentre_min_share", &t.face_heading_recentre_min_share},
       {"objects.track.min_landmark_found", &t.min_landmark_found},
       {"objects.track.relocalise_max_distance", &t.relocalise_max_distance},
       {"objects.track.relocalise_ratio", &t.relocalise_ratio},

@@ -127,7 +127,7 @@ std::map<int, ObjectSummary> ObjectSummaries(const ObjectTracker& objects) {
     ObjectSummary& o = out[label];
     o.stats = track->stats();
     if (o.stats.segments > 0) {
-      o.box = track->FinalShape(o.stats.segments - 1, OriginMethod::kBoxCentre);
+      o.box = track->OutputShape(o.stats.segments - 1);
     }
     for (bool on_floor : track->OnFloorSegments()) o.on_floor_segments += on_floor;
   }
