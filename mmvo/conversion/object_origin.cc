@@ -154,6 +154,26 @@ Span FaceAwareSpan(const std::vector<double>& values, const OriginOptions& optio
   return body_above ? Span{face, far} : Span{far, face};
 }
 
+// The top of a body standing on the floor (heights along up). Its points rise from the floor,
+// so a pile along up is its top face, seen from above, only where no more than its noise
+// (`stray_share` of the points) lies above it; else it is a densely textured band, and the
+// top is the end of the points above it.
+double TopOfBody(const std::vector<double>& heights, const OriginOptions& options) {
+  std::vector<double> sorted = heights;
+  std::sort(sorted.begin(), sorted.end());
+  const auto [first, last] = DensestWindow(sorted, options.face_band_m);
+  if (double(last - first + 1) < options.face_share * double(sorted.size())) {
+    return FaceAwareSpan(heights, options).hi;
+  }
+  const std::vector<double> above =
+      ContiguousFrom(sorted[last], {sorted.begin() + long(last) + 1, sorted.end()},
+                     options.surface_gap_m, options.stray_share);
+  if (double(above.size()) <= options.stray_share * double(sorted.size())) {
+    return MedianOf(sorted, first, last);
+  }
+  return Trimmed(above, options.trim_share).hi;
+}
+
 // Along one horizontal axis (its FaceAwareSpan `span`): the centre, and the extent, where it was
 // seen; where it was not (one face seen from the front), the face is the near side of a box
 // `assumed_extent` deep.
@@ -301,14 +321,14 @@ ObjectShape BoxCentre(const std::vector<Vec3>& points_ref, const std::vector<Vec
   const double cy = AxisCentre(across, across_span, y_axis.dot(viewpoint), along_span.Extent(),
                                SideInView(along_span, cameras_along, options.min_side_views),
                                options, &shape.extent_m.y(), &shape.seen_y);
-  const Span height_span = FaceAwareSpan(heights, options);
   double cz = 0;
   if (floor) {
     // Standing on the floor: from height 0 (up.p = -offset) to the top of the points.
-    const double top = height_span.hi + floor->offset;
+    const double top = TopOfBody(heights, options) + floor->offset;
     shape.extent_m.z() = top;
     cz = 0.5 * top - floor->offset;
   } else {
+    const Span height_span = FaceAwareSpan(heights, options);
     shape.extent_m.z() = height_span.Extent();
     cz = height_span.Centre();
   }

@@ -190,6 +190,32 @@ TEST(BoxCentre, ASparseBodysGapsAreNotStrays) {
   EXPECT_NE(cut.seen_x, cut.seen_y) << "the depth cut to one column: not seen, taken as square";
 }
 
+TEST(BoxCentre, ADenseBandIsNoTopButATopSeenFromAboveIs) {
+  // 20000 more points on the near face at heights 1.1-1.3 m (a densely textured band, 47 % of
+  // all): the points above it are the body's, so the top stays at 1.7 m.
+  std::vector<Vec3> points = TwoFaces();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 20000; ++i) {
+    points.emplace_back(kCentre.x() - kWidth / 2 + kWidth * u(rng), 1.0 - (1.1 + 0.2 * u(rng)),
+                        kCentre.z() - kDepth / 2);
+  }
+  const ObjectShape banded = BoxCentre(points, RightViews(), kFloor, Exact());
+  EXPECT_NEAR(banded.extent_m.z(), kHeight, 1e-3);
+  // The top face seen from above, its heights noisy by 3 cm: it is a pile with only its noise
+  // above it, so the top is its median, not the highest noisy point.
+  points = TwoFaces();
+  std::normal_distribution<double> noise(0, 0.03);
+  for (int i = 0; i <= 200; ++i) {
+    for (int j = 0; j <= 140; ++j) {
+      points.emplace_back(kCentre.x() - kWidth / 2 + kWidth * i / 200, 1.0 - kHeight + noise(rng),
+                          kCentre.z() - kDepth / 2 + kDepth * j / 140);
+    }
+  }
+  const ObjectShape topped = BoxCentre(points, RightViews(), kFloor, Exact());
+  EXPECT_NEAR(topped.extent_m.z(), kHeight, 0.01);
+}
+
 TEST(BoxCentre, WithoutAFloorTheBoxSpansThePointsHeights) {
   std::vector<Vec3> points;
   for (const Vec3& p : TwoFaces()) {
