@@ -403,6 +403,21 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   }
 }
 
+std::vector<Vec3> ObjectTrack::PointsOnPoses(const Segment& segment, const Trajectory& trajectory,
+                                             const std::vector<long>& trajectory_of) const {
+  // The map was built along the odometry, whose turn drifted, and the poses were turned onto
+  // the faces since. Only frames whose faces were measured: elsewhere the turn is the
+  // smoother's guess.
+  std::vector<Vec3> points_object;
+  for (const auto& [id, landmark] : segment.landmarks) {
+    const long j = landmark.pose >= 0 ? trajectory_of[size_t(landmark.pose)] : -1;
+    if (j < 0 || !poses_[size_t(landmark.pose)].faces) continue;
+    points_object.push_back(trajectory[size_t(j)].pose.inverse() *
+                            poses_[size_t(landmark.pose)].world_from_ref * landmark.position_ref);
+  }
+  return points_object;
+}
+
 std::vector<std::optional<ObjectShape>> ObjectTrack::RecentreOnPoses(
     Trajectory* trajectory, const std::vector<size_t>& pose_index,
     const std::vector<bool>& on_floor) const {
@@ -414,17 +429,7 @@ std::vector<std::optional<ObjectShape>> ObjectTrack::RecentreOnPoses(
     if (!on_floor[s] || segment.landmarks.empty() || segment.first_pose < 0) continue;
     const long first = trajectory_of[size_t(segment.first_pose)];
     if (first < 0) continue;
-    // The segment's points in the body frame as the final pose of the frame that last refined
-    // each places it: the map was built along the odometry, whose turn drifted, and the poses
-    // were turned onto the faces since. Only frames whose faces were measured: elsewhere the
-    // turn is the smoother's guess.
-    std::vector<Vec3> points_object;
-    for (const auto& [id, landmark] : segment.landmarks) {
-      const long j = landmark.pose >= 0 ? trajectory_of[size_t(landmark.pose)] : -1;
-      if (j < 0 || !poses_[size_t(landmark.pose)].faces) continue;
-      points_object.push_back((*trajectory)[size_t(j)].pose.inverse() *
-                              poses_[size_t(landmark.pose)].world_from_ref * landmark.position_ref);
-    }
+    const std::vector<Vec3> points_object = PointsOnPoses(segment, *trajectory, trajectory_of);
     if (double(points_object.size()) <
         options_.face_heading_recentre_min_share * double(segment.landmarks.size())) {
       continue;  // the refit would describe another part of the body than the map

@@ -171,6 +171,11 @@ class ObjectTrack {
   // Poses(), and with `recentred` the refit box of each segment (none where not refitted).
   Trajectory BuildPoses(OriginMethod method, bool online,
                         std::vector<std::optional<ObjectShape>>* recentred) const;
+  // A segment's points in the body frame as the final pose (`trajectory`; `trajectory_of` gives
+  // the entry of each poses_ entry, -1 for none) of the frame that last refined each places it,
+  // among the frames whose faces were measured.
+  std::vector<Vec3> PointsOnPoses(const Segment& segment, const Trajectory& trajectory,
+                                  const std::vector<long>& trajectory_of) const;
   // Moves the box_centre origin of each segment on the floor to the centre of the box fitted to
   // its points as the final poses place them (face_heading_recentre); returns the refits (in
   // the body frame before the move).
