@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "mmvo/io/image.h"
@@ -148,6 +149,60 @@ TEST(Cli, TrafficWritesACollisionFreeScenarioThatSimulates) {
   EXPECT_FALSE(fs::exists(out.string() + "_full"));
   const Result help = RunMmvo("traffic --help");
   for (const char* flag : {"--output", "--movers", "--seed", "--clearance", "--max-speed"}) {
+    EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+  }
+}
+
+TEST(Cli, GenerateWritesTheSameScenarioForTheSameSeedAndItSimulates) {
+  const fs::path out = fs::temp_directory_path() / "mmvo_cli_generate.yaml";
+  fs::remove(out);
+  const std::string args =
+      "generate --shape S --length 22 --movers 3 --mover-kinds "
+      "crossing,rotate --seed 4 -o " +
+      out.string();
+  const Result r = RunMmvo(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out);
+  std::string first_line;
+  std::getline(in, first_line);
+  EXPECT_EQ(first_line, "# Written by: mmvo " + args);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("mover 3 (crossing)"), std::string::npos) << text.str();
+  const fs::path again = fs::temp_directory_path() / "mmvo_cli_generate_again.yaml";
+  ASSERT_EQ(RunMmvo("generate --shape S --length 22 --movers 3 --mover-kinds crossing,rotate "
+                    "--seed 4 -o " +
+                    again.string())
+                .status,
+            0);
+  std::ifstream a(out), b(again);
+  std::stringstream ta, tb;
+  ta << a.rdbuf(), tb << b.rdbuf();
+  // Byte for byte apart from the output name in the first line.
+  EXPECT_EQ(ta.str().substr(ta.str().find('\n')), tb.str().substr(tb.str().find('\n')));
+  const fs::path data = fs::temp_directory_path() / "mmvo_cli_generate_data";
+  const Result sim = RunMmvo("simulate " + out.string() + " -o " + data.string() + " --gt-only");
+  EXPECT_EQ(sim.status, 0) << sim.output;
+  // Bad input: status 2 naming what is wrong, nothing written.
+  const fs::path bad = fs::temp_directory_path() / "mmvo_cli_generate_bad.yaml";
+  fs::remove(bad);
+  const Result kind = RunMmvo("generate --mover-kinds walker -o " + bad.string());
+  EXPECT_EQ(kind.status, 2) << kind.output;
+  EXPECT_NE(kind.output.find("unknown mover kind 'walker'"), std::string::npos) << kind.output;
+  const Result shortest = RunMmvo("generate --shape U --length 9 -o " + bad.string());
+  EXPECT_EQ(shortest.status, 2) << shortest.output;
+  EXPECT_NE(shortest.output.find("length_m"), std::string::npos) << shortest.output;
+  // No room: status 1 naming the mover.
+  const Result full = RunMmvo(
+      "generate --shape straight --length 8 --movers 40 --mover-kinds "
+      "rotate -o " +
+      bad.string());
+  EXPECT_EQ(full.status, 1) << full.output;
+  EXPECT_NE(full.output.find("(rotate) found no clear place"), std::string::npos) << full.output;
+  EXPECT_FALSE(fs::exists(bad));
+  const Result help = RunMmvo("generate --help");
+  for (const char* flag : {"--shape", "--length", "--movers", "--mover-kinds", "--seed", "--width",
+                           "--max-width", "--clearance", "--name", "--output"}) {
     EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
   }
 }

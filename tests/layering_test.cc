@@ -72,6 +72,8 @@ const std::vector<Layer>& Table() {
         {"sim/physics", world, kSimTestSupport},
         {"sim/source", Plus(world, {"sim/render", "sim/raster", "sim/physics"}), {"sim/testing"}},
         {"sim/dataset", source, {"sim/testing"}},
+        // The scenario generator: checks what it writes through the frame source.
+        {"sim/generate", source, {"sim/dataset"}},
         // Test support: hand-built scenarios for every simulator test.
         {"sim/testing", scenario},
     };

@@ -168,7 +168,7 @@ std::optional<Overlap> FindOverlap(const Scenario& scenario, const World& world,
 }
 
 std::optional<Overlap> FindOverlap(const Scenario& scenario, const CollisionCheckOptions& o) {
-  const World world = BuildWorld(scenario);
+  const World world = BuildWorld(scenario, /*textures=*/false);
   const RobotMotion robot(scenario.robot, scenario.duration_s);
   const std::vector<std::unique_ptr<Motion>> owned = MakeAllMoverMotions(scenario, world, robot);
   std::vector<const Motion*> movers;

@@ -15,7 +15,7 @@ Pose3 BaseFromCam0(const CameraModel& camera) {
 
 FrameSource::FrameSource(const Scenario& scenario, bool render)
     : scenario_(scenario),
-      world_(std::make_unique<World>(BuildWorld(scenario))),
+      world_(std::make_unique<World>(BuildWorld(scenario, /*textures=*/render))),
       robot_(std::make_unique<RobotMotion>(scenario.robot, scenario.duration_s)),
       base_from_cam0_(BaseFromCam0(scenario.camera)),
       base_from_lidar_(BaseFromLidar(scenario.lidar)) {

@@ -69,6 +69,7 @@ struct World {
 
 // Builds the world. Throws ScenarioError naming the scenario line for geometry that cannot be
 // built (a prop that does not fit its wall, ...).
-World BuildWorld(const Scenario& scenario);
+// textures = false: the geometry only (materials without texels), for the checks and physics.
+World BuildWorld(const Scenario& scenario, bool textures = true);
 
 }  // namespace sim

@@ -43,7 +43,7 @@ Face PlanarFace(const Vec3f& origin, const Vec3f& u, const Vec3f& v, const Vec3f
 
 class Builder {
  public:
-  explicit Builder(const Scenario& scenario) : scenario_(scenario) {}
+  Builder(const Scenario& scenario, bool textures) : scenario_(scenario), materials_(textures) {}
 
   World Build() {
     world_.outline = BuildFloorOutline(scenario_.floor_plan);
@@ -252,7 +252,8 @@ uint32_t MaterialTable::Get(const TextureSpec& spec) {
   const auto key = std::make_tuple(spec.name, spec.seed, spec.scale, spec.contrast, spec.albedo);
   const auto it = by_spec_.find(key);
   if (it != by_spec_.end()) return it->second;
-  materials_.push_back(Material{MakeTexture(spec), 0.0f});
+  if (!textures_ && !IsTextureName(spec.name)) MakeTexture(spec);  // throws, naming the known
+  materials_.push_back(Material{textures_ ? MakeTexture(spec) : nullptr, 0.0f});
   return by_spec_[key] = uint32_t(materials_.size() - 1);
 }
 
@@ -261,6 +262,8 @@ uint32_t MaterialTable::Emitter(float radiance) {
   return uint32_t(materials_.size() - 1);
 }
 
-World BuildWorld(const Scenario& scenario) { return Builder(scenario).Build(); }
+World BuildWorld(const Scenario& scenario, bool textures) {
+  return Builder(scenario, textures).Build();
+}
 
 }  // namespace sim

@@ -15,6 +15,7 @@
 #include "sim/physics/traffic.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "sim/source/frame_source.h"
+#include "tools/mmvo/generate_command.h"
 #include "tools/mmvo/progress.h"
 #include "tools/mmvo/run_commands.h"
 #include "tools/mmvo/segment_commands.h"
@@ -64,6 +65,7 @@ struct EvalFlags {
 struct CommandTable::Flags {
   SimulateFlags simulate;
   TrafficFlags traffic;
+  GenerateFlags generate;
   BenchRenderFlags bench_render;
   EvalFlags eval;
   RunFlags run;
@@ -224,6 +226,11 @@ void CommandTable::AddTraffic(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--name", f.name, "scenario name (default: BASE-NAME_traffic_N)");
   runners_.emplace_back(cmd, [&f] { return RunTraffic(f); });
+}
+
+void CommandTable::AddGenerate(CLI::App& app) {
+  CLI::App* cmd = AddGenerateCommand(app, flags_->generate);
+  runners_.emplace_back(cmd, [this] { return RunGenerate(flags_->generate); });
 }
 
 void CommandTable::AddEval(CLI::App& app) {

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   mmvo_cli::CommandTable commands;
   commands.AddSimulate(app);
   commands.AddTraffic(app);
+  commands.AddGenerate(app);
   commands.AddRun(app);
   commands.AddEval(app);
   commands.AddBench(app);
