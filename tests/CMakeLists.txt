@@ -88,3 +88,7 @@ foreach(movers 10 20 50)
             -P ${PROJECT_SOURCE_DIR}/tests/simulate_and_count.cmake)
   set_tests_properties(simulate_stress_traffic_${movers} PROPERTIES LABELS stress TIMEOUT 1800)
 endforeach()
+
+# Every scenario with expectations under scenarios/generated/ is a test of its own (mmvo check;
+# about 2 minutes each): ctest -L generated.
+mmvo_add_scenario_tests(scenarios/generated generated)

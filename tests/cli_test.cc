@@ -207,6 +207,59 @@ TEST(Cli, GenerateWritesTheSameScenarioForTheSameSeedAndItSimulates) {
   }
 }
 
+// The gate scenario's first 20 frames with one bound on the robot's error.
+fs::path CheckScenario(const std::string& name, const std::string& bound) {
+  std::ifstream in("tests/data/scenarios/gate_l_turn_static.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return WriteScenario(name,
+                       text.str() + "expect:\n  frames: 20\n  bounds:\n    - " + bound + "\n");
+}
+
+TEST(Cli, CheckExitsOneNamingTheBoundJustBelowTheFigureAndZeroJustAbove) {
+  const fs::path keep = fs::temp_directory_path() / "mmvo_cli_check_keep";
+  fs::remove_all(keep);
+  const fs::path loose =
+      CheckScenario("mmvo_cli_check.yaml", "{metric: robot.rmse_position_m, max: 1}");
+  const fs::path json = fs::temp_directory_path() / "mmvo_cli_check.json";
+  const Result first =
+      RunMmvo("check " + loose.string() + " --keep " + keep.string() + " --json " + json.string());
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_TRUE(fs::exists(keep / "gate_l_turn_static" / "eval.json"));
+  std::ifstream in(json);
+  std::stringstream text;
+  text << in.rdbuf();
+  const size_t at = text.str().find("\"value\": ");
+  ASSERT_NE(at, std::string::npos) << text.str();
+  const double value = std::stod(text.str().substr(at + 9));
+  ASSERT_GT(value, 0);
+  char bound[160];
+  std::snprintf(bound, sizeof bound, "{metric: robot.rmse_position_m, max: %.17g}", value * 0.999);
+  const Result below =
+      RunMmvo("check " + CheckScenario("mmvo_cli_check_below.yaml", bound).string());
+  EXPECT_EQ(below.status, 1) << below.output;
+  EXPECT_NE(below.output.find("FAIL robot.rmse_position_m"), std::string::npos) << below.output;
+  std::snprintf(bound, sizeof bound, "{metric: robot.rmse_position_m, max: %.17g}", value * 1.001);
+  const Result above =
+      RunMmvo("check " + CheckScenario("mmvo_cli_check_above.yaml", bound).string());
+  EXPECT_EQ(above.status, 0) << above.output;
+  EXPECT_NE(above.output.find("PASS robot.rmse_position_m"), std::string::npos) << above.output;
+  // Bad input: status 2 naming the line.
+  const Result unknown =
+      RunMmvo("check " +
+              CheckScenario("mmvo_cli_check_bad.yaml", "{metric: robot.speed, max: 1}").string());
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("metric 'robot.speed' is not a figure"), std::string::npos)
+      << unknown.output;
+  const Result none = RunMmvo("check tests/data/scenarios/gate_l_turn_static.yaml");
+  EXPECT_EQ(none.status, 2) << none.output;
+  EXPECT_NE(none.output.find("no expect: block"), std::string::npos) << none.output;
+  const Result help = RunMmvo("check --help");
+  for (const char* flag : {"--keep", "--json", "--threads"}) {
+    EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+  }
+}
+
 // A short rendered dataset for the run tests (12 frames of the gate scenario), written once
 // per test run by this build (a folder left by an older build may differ in format).
 fs::path ShortDataset() {

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -57,6 +59,47 @@ TEST(Generate, TwentySeedsOfEveryShapeSimulate) {
     }
   }
   std::filesystem::remove_all(dir);
+}
+
+// scenarios/generated/ holds generator output with expectations added below it by hand.
+TEST(Generate, TheCommittedGeneratedScenariosAreWhatTheGeneratorWrites) {
+  const struct {
+    const char* file;
+    CorridorShape shape;
+    std::vector<MoverKind> kinds;
+    uint64_t seed;
+  } files[] = {
+      {"l_lead_crossing_seed21", CorridorShape::kL, {MoverKind::kLead, MoverKind::kCrossing}, 21},
+      {"s_oncoming_rotate_seed22",
+       CorridorShape::kS,
+       {MoverKind::kOncoming, MoverKind::kRotate},
+       22},
+      {"l_stop_and_go_physics_seed23",
+       CorridorShape::kL,
+       {MoverKind::kStopAndGo, MoverKind::kPhysics},
+       23},
+      {"u_lead_rotate_seed24", CorridorShape::kU, {MoverKind::kLead, MoverKind::kRotate}, 24},
+  };
+  for (const auto& f : files) {
+    const std::string path = std::string("scenarios/generated/") + f.file + ".yaml";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string committed = text.str();
+    ASSERT_FALSE(committed.empty()) << path;
+    GenerateOptions o = Options(f.shape, 2, f.seed);
+    o.length_m = 20;
+    o.kinds = f.kinds;
+    const std::string written = GenerateScenario(o).Yaml("x");
+    const size_t body = written.find('\n') + 1;
+    const size_t committed_body = committed.find('\n') + 1;
+    const size_t end = committed.find("# The expectations below were added by hand");
+    ASSERT_NE(end, std::string::npos) << path;
+    EXPECT_EQ(committed.substr(committed_body, end - committed_body), written.substr(body))
+        << path
+        << " differs from the generator's output: regenerate it with the command in its "
+           "first line (from scenarios/generated/) and add its expectations again";
+  }
 }
 
 TEST(Generate, TheSameSeedGivesTheSameBytes) {

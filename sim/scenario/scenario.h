@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -194,6 +195,27 @@ struct Mover {
   MoverScript script;
 };
 
+// A bound on one figure `mmvo eval` writes (docs/metrics.md), for `mmvo check`.
+struct MetricBound {
+  std::string where;   // "file:line:column" of its YAML node, for later errors
+  std::string metric;  // a key path of eval's JSON: "robot.rmse_position_m",
+                       // "objects[*].rmse_rotation_deg" (every mover), "objects[2]...." (the
+                       // mover of id 2), "segmentation.misclassification"
+  double max = std::numeric_limits<double>::infinity();   // the figure is at most this
+  double min = -std::numeric_limits<double>::infinity();  // and at least this
+};
+
+// What a run of the scenario must achieve: the run to make and the bounds its evaluation must
+// meet (`mmvo check`, docs/scenarios.md#expectations).
+struct Expectations {
+  std::string where;           // "file:line:column" of its YAML node
+  bool given = false;          // the file has an `expect:` block
+  std::string mode = "multi";  // the run's mode: multi or classic
+  int frames = 0;              // simulate, run and judge only the first N frames (0: all)
+  std::string config;          // run options file, relative to the scenario's folder ("": none)
+  std::vector<MetricBound> bounds;
+};
+
 struct Scenario {
   std::string name;
   std::string source_path;  // file it was loaded from (for messages)
@@ -206,6 +228,7 @@ struct Scenario {
   LidarModel lidar;
   Robot robot;
   std::vector<Mover> movers;
+  Expectations expect;
 };
 
 }  // namespace sim

@@ -3,6 +3,8 @@
 // file, the line:column of the offending node and the key path.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/scenario/scenario_test_util.h"
 #include "sim/scenario/scenario_yaml.h"
 
@@ -158,6 +160,39 @@ TEST(ScenarioErrors, LoadScenarioNamesAMissingFile) {
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "no/such/scenario.yaml: cannot open the scenario file");
   }
+}
+
+// The expect: block (mmvo check) is read as strictly as the rest, and written back only when
+// the file has one.
+TEST(ScenarioErrors, ExpectationsAreReadStrictlyAndRoundTrip) {
+  const std::string block =
+      "expect:\n  mode: classic\n  frames: 30\n  config: run.yaml\n  bounds:\n"
+      "    - {metric: robot.rmse_position_m, max: 0.05}\n"
+      "    - {metric: \"objects[*].coverage\", min: 0.9, max: 1}\n";
+  const Scenario s = ParseScenario(kBaseYaml + block, "e.yaml");
+  ASSERT_TRUE(s.expect.given);
+  EXPECT_EQ(s.expect.mode, "classic");
+  EXPECT_EQ(s.expect.frames, 30);
+  EXPECT_EQ(s.expect.config, "run.yaml");
+  ASSERT_EQ(s.expect.bounds.size(), 2u);
+  EXPECT_EQ(s.expect.bounds[0].max, 0.05);
+  EXPECT_FALSE(std::isfinite(s.expect.bounds[0].min));
+  EXPECT_EQ(s.expect.bounds[1].min, 0.9);
+  EXPECT_EQ(s.expect.bounds[1].where.rfind("e.yaml:", 0), 0u);
+  const Scenario again = ParseScenario(ScenarioToYaml(s), "again.yaml");
+  EXPECT_EQ(ScenarioToYaml(again), ScenarioToYaml(s));
+  EXPECT_EQ(ScenarioToYaml(ParseScenario(kBaseYaml, "b.yaml")).find("expect"), std::string::npos);
+  const std::string head = kBaseYaml + "expect:\n  bounds:\n";
+  ExpectScenarioError(head + "    - {metric: robot.rmse_position_m}\n", "11:7", "expect.bounds[0]",
+                      "a bound needs max, min or both");
+  ExpectScenarioError(head + "    - {metric: robot.rmse_position_m, min: 2, max: 1}\n", "11:44",
+                      "expect.bounds[0].min", "min must not exceed max");
+  ExpectScenarioError(head + "    - {metric: robot.x, maximum: 1}\n", "11:25",
+                      "expect.bounds[0].maximum", "unknown key");
+  ExpectScenarioError(kBaseYaml + "expect:\n  mode: fast\n  bounds:\n    - {metric: a, max: 1}\n",
+                      "10:9", "expect.mode", "multi or classic");
+  ExpectScenarioError(kBaseYaml + "expect:\n  mode: multi\n", "10:3", "expect",
+                      "expected at least one bound");
 }
 
 }  // namespace

@@ -312,6 +312,8 @@ std::vector<KeyTable> ScenarioKeyTables() {
       {"Robot", kHeader + Rows("robot.", RobotFields(), top.robot)},
       {"Movers", kHeader + Rows("movers[].", MoverFields(), Mover{})},
       {"Scripts", kHeader + Rows("movers[].script.", ScriptFields(), MoverScript{})},
+      {"Expectations", kHeader + Rows("expect.", ExpectFields(), Expectations{}) +
+                           Rows("expect.bounds[].", BoundFields(), MetricBound{})},
   };
 }
 

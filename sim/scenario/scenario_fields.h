@@ -346,6 +346,8 @@ const FieldTable<LidarModel>& LidarFields();
 const FieldTable<Robot>& RobotFields();
 const FieldTable<MoverScript>& ScriptFields();
 const FieldTable<Mover>& MoverFields();
+const FieldTable<MetricBound>& BoundFields();
+const FieldTable<Expectations>& ExpectFields();
 const FieldTable<Scenario>& ScenarioFields();
 
 // The readers of the sections: the table's fields, then the checks between keys.

@@ -2,6 +2,7 @@
 // movers and the top level, and their checks between keys (the floor plan is in
 // floor_plan_parse.cc, cameras, lidars and textures in scenario_fields.cc).
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -240,6 +241,77 @@ const FieldTable<Mover>& MoverFields() {
   return table;
 }
 
+// A bound's max or min: read when given, written when finite.
+Field<MetricBound> BoundLimit(const std::string& key, double MetricBound::*m, std::string meaning) {
+  Field<MetricBound> f{key, "number"};
+  f.read = [key, m](const MapReader& map, MetricBound& b) { map.Number(key, &(b.*m)); };
+  f.write = [key, m](YamlWriter& w, const MetricBound& b) {
+    if (std::isfinite(b.*m)) w.Number(key, b.*m);
+  };
+  f.doc = {.meaning = std::move(meaning), .default_text = "none"};
+  return f;
+}
+
+const FieldTable<MetricBound>& BoundFields() {
+  using B = MetricBound;
+  static const FieldTable<B> table = {
+      StringField<B>("metric", &B::metric,
+                     {.meaning = "a key path of `mmvo eval --json`: `robot.rmse_position_m`, "
+                                 "`objects[*].coverage_after_detection` (every mover), "
+                                 "`objects[2].rmse_rotation_deg` (the mover of id 2), "
+                                 "`segmentation.misclassification`",
+                      .range = "non-empty"})
+          .Required(),
+      BoundLimit("max", &B::max, "the figure must be at most this"),
+      BoundLimit("min", &B::min, "the figure must be at least this"),
+  };
+  return table;
+}
+
+void CheckBound(const MapReader& map, const MetricBound& b) {
+  if (b.metric.empty()) map.Get("metric").Expected("a metric's key path");
+  if (!map.Has("max") && !map.Has("min")) map.self().Fail("a bound needs max, min or both");
+  if (b.min > b.max) map.At("min").Fail("min must not exceed max");
+}
+
+MetricBound ReadBound(const Value& value) {
+  MetricBound b;
+  b.where = value.where();
+  return ReadMap(value, BoundFields(), b, CheckBound);
+}
+
+const FieldTable<Expectations>& ExpectFields() {
+  using E = Expectations;
+  static const FieldTable<E> table = {
+      StringField<E>("mode", &E::mode, {.meaning = "the run's mode", .range = "multi, classic"})
+          .ReadBy([](const MapReader& map, E& e) {
+            if (const std::optional<Value> v = map.Find("mode")) {
+              e.mode = v->String();
+              if (e.mode != "multi" && e.mode != "classic") v->Expected("multi or classic");
+            }
+          }),
+      IntegerField<E>("frames", &E::frames, 0, 10000000,
+                      {.meaning = "simulate, run and judge the first N frames (0: all)"}),
+      StringField<E>("config", &E::config,
+                     {.meaning = "run options file (`mmvo run --config`), relative to the "
+                                 "scenario's folder; \"\": the defaults"}),
+      ListSection<E, MetricBound>(
+          "bounds", &E::bounds, [](const Value& item, const E&) { return ReadBound(item); },
+          BoundFields(),
+          {.meaning = "bounds on the evaluation's figures, below", .range = "at least one"}),
+  };
+  return table;
+}
+
+Expectations ReadExpect(const Value& value) {
+  Expectations e;
+  e.where = value.where();
+  e.given = true;
+  return ReadMap(value, ExpectFields(), e, [](const MapReader& map, const Expectations& read) {
+    if (read.bounds.empty()) map.At("bounds").Fail("expected at least one bound");
+  });
+}
+
 const FieldTable<Scenario>& ScenarioFields() {
   using S = Scenario;
   static const FieldTable<S> table = {
@@ -267,6 +339,15 @@ const FieldTable<Scenario>& ScenarioFields() {
       ListSection<S, Mover>("movers", &S::movers,
                             [](const Value& item, const S& s) { return ReadMover(item, s.movers); },
                             MoverFields(), {.meaning = "[movers](#movers)"}),
+      NestedField<S>(
+          "expect", "map",
+          [](const MapReader& map, S& s) {
+            if (const std::optional<Value> v = map.Find("expect")) s.expect = ReadExpect(*v);
+          },
+          [](YamlWriter& w, const S& s) {
+            if (s.expect.given) WriteMap(w, "expect", ExpectFields(), s.expect);
+          },
+          {.meaning = "[expectations](#expectations) for `mmvo check`", .default_text = "none"}),
   };
   return table;
 }

@@ -226,7 +226,7 @@ TEST(ScenarioYaml, DocsExampleIsTheFullExample) {
 TEST(ScenarioYaml, DocsKeyTablesAreTheFieldTables) {
   const std::string docs = ReadFile("docs/scenarios.md");
   const std::vector<KeyTable> tables = ScenarioKeyTables();
-  ASSERT_EQ(tables.size(), 10u);
+  ASSERT_EQ(tables.size(), 11u);
   for (const KeyTable& table : tables) {
     EXPECT_NE(docs.find(table.markdown), std::string::npos)
         << "docs/scenarios.md: the " << table.section

@@ -15,6 +15,7 @@
 #include "sim/physics/traffic.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "sim/source/frame_source.h"
+#include "tools/mmvo/check_command.h"
 #include "tools/mmvo/generate_command.h"
 #include "tools/mmvo/progress.h"
 #include "tools/mmvo/run_commands.h"
@@ -66,6 +67,7 @@ struct CommandTable::Flags {
   SimulateFlags simulate;
   TrafficFlags traffic;
   GenerateFlags generate;
+  CheckFlags check;
   BenchRenderFlags bench_render;
   EvalFlags eval;
   RunFlags run;
@@ -231,6 +233,11 @@ void CommandTable::AddTraffic(CLI::App& app) {
 void CommandTable::AddGenerate(CLI::App& app) {
   CLI::App* cmd = AddGenerateCommand(app, flags_->generate);
   runners_.emplace_back(cmd, [this] { return RunGenerate(flags_->generate); });
+}
+
+void CommandTable::AddCheck(CLI::App& app) {
+  CLI::App* cmd = AddCheckCommand(app, flags_->check);
+  runners_.emplace_back(cmd, [this] { return RunCheck(flags_->check); });
 }
 
 void CommandTable::AddEval(CLI::App& app) {

@@ -16,6 +16,7 @@ class CommandTable {
   void AddSimulate(CLI::App& app);
   void AddTraffic(CLI::App& app);
   void AddGenerate(CLI::App& app);
+  void AddCheck(CLI::App& app);
   void AddRun(CLI::App& app);
   void AddEval(CLI::App& app);
   void AddBench(CLI::App& app);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   commands.AddGenerate(app);
   commands.AddRun(app);
   commands.AddEval(app);
+  commands.AddCheck(app);
   commands.AddBench(app);
   try {
     app.parse(argc, argv);
