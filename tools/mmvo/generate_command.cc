@@ -58,12 +58,14 @@ CLI::App* AddGenerateCommand(CLI::App& app, GenerateFlags& f) {
   cmd->add_option("--movers", f.options.movers, "number of movers (0-50)")
       ->capture_default_str()
       ->check(CLI::Range(0, 50));
-  cmd->add_option("--mover-kinds", f.kinds,
-                  "comma-separated kinds, used in turn: lead (walks the robot's path ahead of\n"
-                  "it), crossing (crosses the corridor ahead), oncoming (comes down a leg towards\n"
-                  "the robot), square (a square track in a hall at the path's end), rotate (spins\n"
-                  "beside the path), stop_and_go (goes and stops along a leg ahead), physics (a\n"
-                  "loose box pushed across the corridor, Bullet); default: all, in this order");
+  cmd->add_option(
+      "--mover-kinds", f.kinds,
+      "comma-separated kinds, used in turn: lead (walks the robot's path ahead of\n"
+      "it), crossing (crosses the corridor ahead), oncoming (comes down a leg towards\n"
+      "the robot), square (a square track in a hall at the path's end), rotate (spins\n"
+      "beside the path), stop_and_go (goes and stops along a leg ahead), physics (a\n"
+      "loose box beside the lane, pushed along the corridor; Bullet); default: all, in\n"
+      "this order");
   cmd->add_option("--seed", f.options.seed,
                   "seed of every draw: layout, textures, props, movers and the sensor noise")
       ->capture_default_str();
