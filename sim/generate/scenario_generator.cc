@@ -90,9 +90,10 @@ Attempt TryLayout(const GenerateOptions& o, const std::vector<MoverKind>& kinds,
   s.floor_plan = BuildFloorPlan(layout, draw, &g.layout);
   s.robot = MakeRobot(layout, o);
   s.seed = uint64_t(draw.Index(1u << 30)) + 1;
-  const RobotMotion probe(s.robot, o.length_m / o.robot_speed_mps * 3 + 60);
-  s.duration_s = std::ceil(probe.EndTime() + 2.0);
-  const RobotMotion robot(s.robot, s.duration_s);
+  // Integrated well past its end (a motion holds its last pose), so the sequence's length can
+  // follow from when the robot stops.
+  const RobotMotion robot(s.robot, o.length_m / o.robot_speed_mps * 3 + 60);
+  s.duration_s = std::ceil(robot.EndTime() + 2.0);
   const FloorOutline outline = BuildFloorOutline(s.floor_plan);
   const Polyline path(layout.path);
   const Site site{layout, path, robot, o};

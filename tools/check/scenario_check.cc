@@ -81,6 +81,16 @@ void Resolve(const json& node, const std::vector<std::string>& parts, size_t k,
   if (selector != "*" && out->empty()) Unknown(bound, "no mover of id " + selector);
 }
 
+// The bound's result for the figure at `path`, before its value is read: none, failed.
+BoundResult NoFigureYet(const sim::MetricBound& bound, const std::string& path) {
+  BoundResult r;
+  r.where = bound.where;
+  r.metric = path;
+  r.max = bound.max;
+  r.min = bound.min;
+  return r;
+}
+
 }  // namespace
 
 double BoundResult::Margin() const {
@@ -110,22 +120,13 @@ std::vector<BoundResult> JudgeBound(const json& evaluation, const sim::MetricBou
   Resolve(evaluation, Parts(bound.metric), 0, "", bound, &figures);
   std::vector<BoundResult> results;
   if (figures.empty()) {  // objects[*] of an evaluation without movers: nothing meets it
-    BoundResult r;
-    r.where = bound.where;
-    r.metric = bound.metric;
-    r.max = bound.max;
-    r.min = bound.min;
-    results.push_back(r);
+    results.push_back(NoFigureYet(bound, bound.metric));
   }
   for (const auto& [path, figure] : figures) {
     if (!figure->is_number() && !figure->is_boolean() && !figure->is_null()) {
       Unknown(bound, "'" + path + "' is not a number");
     }
-    BoundResult r;
-    r.where = bound.where;
-    r.metric = path;
-    r.max = bound.max;
-    r.min = bound.min;
+    BoundResult r = NoFigureYet(bound, path);
     r.has_value = !figure->is_null();
     if (r.has_value) {
       r.value = figure->is_boolean() ? double(figure->get<bool>()) : figure->get<double>();
