@@ -233,6 +233,14 @@ TEST(Cli, CheckExitsOneNamingTheBoundJustBelowTheFigureAndZeroJustAbove) {
   ASSERT_NE(at, std::string::npos) << text.str();
   const double value = std::stod(text.str().substr(at + 9));
   ASSERT_GT(value, 0);
+  // Without --keep the frames stream from the renderer into the pipeline: the same figures.
+  const fs::path streamed_json = fs::temp_directory_path() / "mmvo_cli_check_streamed.json";
+  const Result streamed = RunMmvo("check " + loose.string() + " --json " + streamed_json.string());
+  ASSERT_EQ(streamed.status, 0) << streamed.output;
+  std::ifstream streamed_in(streamed_json);
+  std::stringstream streamed_text;
+  streamed_text << streamed_in.rdbuf();
+  EXPECT_EQ(streamed_text.str(), text.str()) << "streamed and from-disk figures differ";
   char bound[160];
   std::snprintf(bound, sizeof bound, "{metric: robot.rmse_position_m, max: %.17g}", value * 0.999);
   const Result below =

@@ -153,6 +153,17 @@ void CheckOutputFolder(const std::filesystem::path& dataset, const std::filesyst
   }
 }
 
+void CheckImageSize(const StereoRig& rig, int frame, const Image8& left, const Image8& right) {
+  for (const Image8* image : {&left, &right}) {
+    if (image->width != rig.left.width || image->height != rig.left.height) {
+      throw std::invalid_argument(
+          "RunSequence: frame " + std::to_string(frame) + " gave a " +
+          std::to_string(image->width) + "x" + std::to_string(image->height) + " image, expected " +
+          std::to_string(rig.left.width) + "x" + std::to_string(rig.left.height));
+    }
+  }
+}
+
 }  // namespace
 
 double StageTimes::ProcessingMs() const {
@@ -257,7 +268,12 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   Image8 left, right;
   for (int i = 0; i < frames; ++i) {
     auto start = std::chrono::steady_clock::now();
-    sequence.Load(i, &left, &right);
+    if (request.images) {
+      request.images->Load(i, &left, &right);
+      CheckImageSize(sequence.rig(), i, left, right);
+    } else {
+      sequence.Load(i, &left, &right);
+    }
     summary.times.total_ms["read"] += MsSince(start);
     FrontendTimings frontend_times;
     const StereoFrame frame = frontend.Process(left, right, i, sequence.time_s(i), &frontend_times);

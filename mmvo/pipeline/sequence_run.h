@@ -70,6 +70,9 @@ struct RunRequest {
   int max_frames = -1;   // process only the first N frames (-1: all)
   bool write = true;     // false: measure only (mmvo bench run), nothing written
   RunProgress progress;  // optional
+  // The images, frame by frame; null: the sequence's PNGs. Either way the same frames give the
+  // same estimate.
+  StereoImages* images = nullptr;
 };
 
 // Runs the sequence; when request.write, writes `output` (cam0.tum, labels/, objects/, run.json)

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "mmvo/io/frame_files.h"
 #include "mmvo/io/input_error.h"
@@ -36,18 +37,10 @@ StereoSequence::StereoSequence(std::filesystem::path folder) : folder_(std::move
   if (!std::filesystem::is_directory(folder_)) {
     throw InputError(folder_.string() + ": not a folder");
   }
-  RefuseOldMmvoCalibration(folder_);
-  times_ = ReadTimes(folder_ / "times.txt");
-  if (times_.empty()) throw InputError((folder_ / "times.txt").string() + ": no frames");
-  const Image8 first = ReadPng8(ImagePath(folder_, 0, 0));
-  rig_ = ReadKittiCalib(folder_ / "calib.txt", first.width, first.height);
-  if (std::string e = rig_.left.Check(); !e.empty()) {
-    throw InputError((folder_ / "calib.txt").string() + ": P0: " + e);
-  }
-  if (!(rig_.baseline_m > 0)) {
-    throw InputError((folder_ / "calib.txt").string() +
-                     ": P1[0][3] must be -fx * baseline with a baseline > 0 (right camera at +x)");
-  }
+  const std::filesystem::path first = ImagePath(folder_, 0, 0);
+  if (!std::filesystem::exists(first)) throw InputError(first.string() + ": missing");
+  const Image8 image = ReadPng8(first);
+  ReadMetadata({image.width, image.height});
   for (int frame : {0, size() - 1}) {
     for (int camera : {0, 1}) {
       if (!std::filesystem::exists(ImagePath(folder_, camera, frame))) {
@@ -55,6 +48,32 @@ StereoSequence::StereoSequence(std::filesystem::path folder) : folder_(std::move
                          ": missing (times.txt lists " + std::to_string(size()) + " frames)");
       }
     }
+  }
+}
+
+StereoSequence::StereoSequence(std::filesystem::path folder, ImageSize size)
+    : folder_(std::move(folder)) {
+  if (!std::filesystem::is_directory(folder_)) {
+    throw InputError(folder_.string() + ": not a folder");
+  }
+  if (size.width <= 0 || size.height <= 0) {
+    throw std::invalid_argument("StereoSequence: image size must be positive, got " +
+                                std::to_string(size.width) + "x" + std::to_string(size.height));
+  }
+  ReadMetadata(size);
+}
+
+void StereoSequence::ReadMetadata(ImageSize size) {
+  RefuseOldMmvoCalibration(folder_);
+  times_ = ReadTimes(folder_ / "times.txt");
+  if (times_.empty()) throw InputError((folder_ / "times.txt").string() + ": no frames");
+  rig_ = ReadKittiCalib(folder_ / "calib.txt", size.width, size.height);
+  if (std::string e = rig_.left.Check(); !e.empty()) {
+    throw InputError((folder_ / "calib.txt").string() + ": P0: " + e);
+  }
+  if (!(rig_.baseline_m > 0)) {
+    throw InputError((folder_ / "calib.txt").string() +
+                     ": P1[0][3] must be -fx * baseline with a baseline > 0 (right camera at +x)");
   }
   const std::filesystem::path start = folder_ / "start_pose.tum";
   if (std::filesystem::exists(start)) {

@@ -62,6 +62,26 @@ TEST(StereoSequence, MissingOrWrongPartsAreInputErrors) {
   EXPECT_THROW(StereoSequence{"/nonexistent/folder"}, InputError);
 }
 
+// Images from elsewhere (mmvo check streams the renderer's): the folder gives the metadata only.
+TEST(StereoSequence, ReadsTheMetadataOnlyForImagesOfAGivenSize) {
+  const auto root = MakeFolder("mmvo_sequence_metadata", true);
+  std::filesystem::remove_all(root / "image_0");
+  std::filesystem::remove_all(root / "image_1");
+  EXPECT_THROW(StereoSequence{root}, InputError);
+  const StereoSequence sequence(root, ImageSize{64, 48});
+  EXPECT_EQ(sequence.size(), 2);
+  EXPECT_EQ(sequence.rig().left.height, 48);
+  EXPECT_DOUBLE_EQ(sequence.rig().baseline_m, 0.12);
+  EXPECT_TRUE(sequence.start_pose().has_value());
+  EXPECT_THROW(StereoSequence(root, ImageSize{0, 48}), std::invalid_argument);
+  std::filesystem::remove(root / "times.txt");
+  EXPECT_THAT(
+      [&] {
+        StereoSequence s(root, ImageSize{64, 48});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("times.txt")));
+}
+
 // mmvo datasets of format_version 1 held the principal point half a pixel off the convention
 // calib.txt is read in: they are refused; version 2 and folders of other tools are read.
 TEST(StereoSequence, RefusesMmvoDatasetsWithTheOldCalibrationConvention) {

@@ -14,6 +14,7 @@
 #include "mmvo/pipeline/stereo_sequence.h"
 #include "sim/dataset/simulate.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "tools/check/rendered_images.h"
 
 namespace mmvo_check {
 namespace {
@@ -192,13 +193,25 @@ CheckResult CheckScenario(const std::filesystem::path& scenario_file, const Chec
   sim::SimulateOptions simulate;
   simulate.max_frames = expect.frames > 0 ? expect.frames : -1;
   simulate.threads = o.threads;
-  if (o.progress) simulate.progress = [&](int d, int t) { o.progress("simulate", d, t); };
-  sim::Simulate(scenario, work / "dataset", simulate);
   mmvo::RunRequest request;
   request.mode = mode;
   if (o.progress) request.progress = [&](int d, int t) { o.progress("run", d, t); };
-  mmvo::RunSequence(mmvo::StereoSequence(work / "dataset"), work / "estimate", run_options,
-                    request);
+  if (keep) {
+    // The dataset on disk for inspection, and the run from it as `mmvo run` would.
+    if (o.progress) simulate.progress = [&](int d, int t) { o.progress("simulate", d, t); };
+    sim::Simulate(scenario, work / "dataset", simulate);
+    mmvo::RunSequence(mmvo::StereoSequence(work / "dataset"), work / "estimate", run_options,
+                      request);
+  } else {
+    // Streamed: the ground truth and metadata on disk (no images), the frames straight from
+    // the renderer into the pipeline.
+    simulate.gt_only = true;
+    sim::Simulate(scenario, work / "dataset", simulate);
+    RenderedImages images(scenario, work / "dataset", simulate.max_frames, o.threads);
+    request.images = &images;
+    mmvo::RunSequence(mmvo::StereoSequence(work / "dataset", images.size()), work / "estimate",
+                      run_options, request);
+  }
   const mmvo::Evaluation evaluation = mmvo::Evaluate(work / "dataset", work / "estimate", {});
   const json figures = json::parse(evaluation.Json());
   if (keep) mmvo::WriteTextFile(work / "eval.json", evaluation.Json());

@@ -1,7 +1,8 @@
 // `mmvo check`: a scenario with an `expect:` block as a test. The scenario is simulated, the
 // pipeline runs on it and the judge evaluates it; each bound of the block is then compared with
 // the figure it names in the evaluation's JSON. Sits above the simulator and the pipeline (the
-// pipeline itself never sees the simulator: it reads the dataset folder as `mmvo run` does).
+// pipeline itself never sees the simulator: it takes the frames through StereoImages, and the
+// judge reads the ground truth from the dataset folder).
 #pragma once
 
 #include <filesystem>
@@ -40,9 +41,12 @@ struct CheckResult {
 };
 
 struct CheckOptions {
-  std::filesystem::path keep;  // write the dataset and estimate under keep/NAME/ ("": a temporary
-                               // folder, removed after)
-  int threads = 0;             // simulator threads (0: all cores)
+  // Write the whole dataset (images too) and the estimate under keep/NAME/ and run the pipeline
+  // on the folder, as mmvo run does; "": stream the rendered frames into the pipeline, with the
+  // ground truth the judge reads in a temporary folder, removed after. Both give the same
+  // figures.
+  std::filesystem::path keep;
+  int threads = 0;  // renderer threads (0: all cores)
   std::function<void(const std::string& stage, int done, int total)> progress;  // may be empty
 };
 

@@ -13,16 +13,19 @@ CLI::App* AddCheckCommand(CLI::App& app, CheckFlags& f) {
       "check",
       "Check scenarios against their expect: blocks (docs/scenarios.md#expectations): simulate\n"
       "each, run the pipeline on it in the block's mode and judge it, then print one line per\n"
-      "bound (figure, limits, margin). Exit status 0 when every bound holds, 1 when one fails,\n"
-      "2 for bad input (a scenario without expect:, an unknown metric, a bad config).");
+      "bound (figure, limits, margin). The frames stream from the renderer into the pipeline\n"
+      "(no images written or read; the same figures as from a dataset folder). Exit status 0\n"
+      "when every bound holds, 1 when one fails, 2 for bad input (a scenario without expect:,\n"
+      "an unknown metric, a bad config).");
   cmd->add_option("scenarios", f.scenarios, "scenario YAML files with an expect: block")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--keep", f.keep,
-                  "write each scenario's dataset, estimate and eval.json under DIR/NAME/ for\n"
-                  "inspection (default: a temporary folder, removed after)");
+                  "write each scenario's whole dataset (images too), estimate and eval.json under\n"
+                  "DIR/NAME/ for inspection, the pipeline reading the dataset as mmvo run does\n"
+                  "(default: streamed, the ground truth in a temporary folder, removed after)");
   cmd->add_option("--json", f.json, "also write every bound's result to this JSON file");
-  cmd->add_option("--threads", f.threads, "simulator threads (0: all cores)")
+  cmd->add_option("--threads", f.threads, "renderer threads (0: all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   return cmd;
