@@ -50,8 +50,8 @@ set_tests_properties(classic_vo_gate PROPERTIES LABELS gate TIMEOUT 1200)
 add_test(NAME classic_vo_paper COMMAND classic_vo_test --gtest_filter=Paper.*
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(classic_vo_paper PROPERTIES LABELS paper TIMEOUT 3600)
-# Multi-motion VO end to end (simulate, run in mode multi, eval): gate = a box crossing the view,
-# the start of sequence III and of V (default CI run, about two minutes).
+# Multi-motion VO end to end (simulate, run in mode multi, eval): gate = the start of sequence
+# III and of V (default CI run, about a minute and a half).
 add_executable(multi_motion_test multi_motion_test.cc)
 target_link_libraries(multi_motion_test PRIVATE simulate_run_evaluate GTest::gtest
   GTest::gtest_main)
@@ -60,11 +60,11 @@ target_compile_definitions(multi_motion_test PRIVATE
 add_test(NAME multi_motion_gate COMMAND multi_motion_test --gtest_filter=Gate.*
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(multi_motion_gate PROPERTIES LABELS gate TIMEOUT 1200)
-# paper = the whole of the five paper sequences in mode multi, at the objects' acceptance
-# (about 25 minutes).
-add_test(NAME multi_motion_paper COMMAND multi_motion_test --gtest_filter=Paper.*
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(multi_motion_paper PROPERTIES LABELS paper TIMEOUT 3600)
+# Scenarios with an expect: block as tests (mmvo check): gate = the box crossing the view
+# (about 40 s); paper = the whole of the five paper sequences in mode multi at the multi-motion
+# acceptance (robot, and every mover's trajectory; about 25 minutes).
+mmvo_add_scenario_tests(tests/data/scenarios gate TIMEOUT 1200)
+mmvo_add_scenario_tests(scenarios/paper paper TIMEOUT 3600)
 # Motion segmentation accuracy on the benchmark's synthetic cases (issue 5's acceptance).
 mmvo_test(segmentation_gate_test SOURCES segmentation_gate_test.cc
   DEPS mmvo_bench sim_dataset sim_scenario LABELS gate TIMEOUT 900)

@@ -1,10 +1,12 @@
 // Multi-motion VO end to end: simulate a scenario with movers, run `mmvo run`'s library code in
-// mode multi on the written folder, and judge it with `mmvo eval`'s. Gate (label gate): a box
-// crossing the view, the start of sequence III (a box walking ahead of the robot, the case
-// classic VO fails on) and the start of sequence V (two boxes: the objects' trajectories). The
-// bounds are those of the multi-motion acceptance (docs/tracking.md, docs/objects.md) at the
-// lengths the gate affords, except where a test says it guards today's figure. Paper (label
-// paper): the whole paper sequences at the objects' acceptance.
+// mode multi on the written folder, and judge it with `mmvo eval`'s. Gate (label gate): the
+// start of sequence III (a box walking ahead of the robot, the case classic VO fails on) and the
+// start of sequence V (two boxes: the objects' trajectories). The bounds are those of the
+// multi-motion acceptance (docs/tracking.md, docs/objects.md) at the lengths the gate affords,
+// except where a test says it guards today's figure. These two stay here, as shortened runs of
+// the paper scenarios, whose expect: blocks hold the whole sequences' acceptance; the gates that
+// are whole scenarios are expect: blocks (tests/data/scenarios/gate_crossing_box.yaml,
+// scenarios/paper/, run by mmvo check).
 #include <gtest/gtest.h>
 
 #include "tests/simulate_run_evaluate.h"
@@ -49,14 +51,6 @@ void ExpectWithinBounds(const Evaluation& e, const Bounds& b) {
         << "mover " << mover << " detected " << frames << " frames after it came into view, "
         << frames - b.max_frames_to_detect << " more than the bound " << b.max_frames_to_detect;
   }
-}
-
-// The box is in view from frame 0, stands still for 1 s (30 frames), then crosses in about
-// 4 s: labelled within 30 frames of starting to move, one label all the way.
-TEST(Gate, BoxCrossingTheView) {
-  Bounds b;
-  b.max_frames_to_detect = 30 + 30;
-  ExpectWithinBounds(SimulateRunEvaluate("tests/data/scenarios/gate_crossing_box.yaml", -1), b);
 }
 
 // The first 15 s of sequence III: the box walks ahead of the robot, slowly at first
@@ -129,38 +123,6 @@ TEST(Gate, ObjectsOfSequenceFive) {
   runner.max_rotation_deg = 135;
   runner.min_coverage_after_detection = 0.75;
   ExpectObjectWithin(e, 1, runner);
-}
-
-// The acceptance of issue 16 on the whole paper sequences (label paper, about 25 minutes): the
-// robot within the multi-motion bounds on all five, every mover of III-V within the objects'
-// (ObjectBounds' defaults). It fails today on IV's position and on V's movers
-// (docs/objects.md#figures lists by how much); the bounds are the acceptance's and stay so.
-void ExpectRobotAndObjectsWithin(const std::string& scenario, const std::vector<int>& movers) {
-  const Evaluation e = SimulateRunEvaluate(scenario, -1);
-  EXPECT_FALSE(e.robot.failed);
-  testing::ExpectRobotWithin(e.robot, kMaxPositionRmseM, kMaxRotationRmseDeg);
-  EXPECT_EQ(e.objects.size(), movers.size()) << "movers in the ground truth";
-  for (int mover : movers) ExpectObjectWithin(e, mover, ObjectBounds{});
-}
-
-TEST(Paper, SequenceOne) {
-  ExpectRobotAndObjectsWithin("scenarios/paper/seq1_l_shaped_static.yaml", {});
-}
-
-TEST(Paper, SequenceTwo) {
-  ExpectRobotAndObjectsWithin("scenarios/paper/seq2_s_shaped_static.yaml", {});
-}
-
-TEST(Paper, SequenceThree) {
-  ExpectRobotAndObjectsWithin("scenarios/paper/seq3_l_shaped_one_box.yaml", {1});
-}
-
-TEST(Paper, SequenceFour) {
-  ExpectRobotAndObjectsWithin("scenarios/paper/seq4_s_shaped_one_box.yaml", {1});
-}
-
-TEST(Paper, SequenceFive) {
-  ExpectRobotAndObjectsWithin("scenarios/paper/seq5_forward_back_two_boxes.yaml", {1, 2});
 }
 
 }  // namespace

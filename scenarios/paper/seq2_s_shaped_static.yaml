@@ -45,3 +45,12 @@ robot:
   max_accel_mps2: 0.4
   max_turn_rate_deg_s: 30
   start_delay_s: 1.0
+
+# The acceptance of the multi-motion pipeline on the whole sequence (ctest scenario_seq2_s_shaped_static,
+# label paper; docs/table1.md): the robot within 0.05 m and 0.5 deg in mode multi.
+expect:
+  mode: multi
+  bounds:
+    - {metric: robot.failed, max: 0}
+    - {metric: robot.rmse_position_m, max: 0.05}
+    - {metric: robot.rmse_rotation_deg, max: 0.5}

@@ -51,3 +51,18 @@ movers:
     size: [0.7, 1.0, 1.7]  # 0.7 m along its heading, 1.0 m wide as seen from behind
     texture: {name: crate, seed: 95}
     script: {type: lead, gap_min_m: 1.5, gap_max_m: 4.0, gap_period_s: 16}
+
+# The acceptance of the multi-motion pipeline on the whole sequence (ctest scenario_seq4_s_shaped_one_box,
+# label paper; docs/table1.md): the robot within 0.05 m and 0.5 deg in mode multi; every mover
+# within 0.08 m (origin against the box centre), 0.05 m after the best body-frame offset and
+# 1.5 deg, tracked over at least 90 % of the frames after its detection.
+expect:
+  mode: multi
+  bounds:
+    - {metric: robot.failed, max: 0}
+    - {metric: robot.rmse_position_m, max: 0.05}
+    - {metric: robot.rmse_rotation_deg, max: 0.5}
+    - {metric: "objects[*].rmse_position_m", max: 0.08}
+    - {metric: "objects[*].rmse_position_offset_m", max: 0.05}
+    - {metric: "objects[*].rmse_rotation_deg", max: 1.5}
+    - {metric: "objects[*].coverage_after_detection", min: 0.9}

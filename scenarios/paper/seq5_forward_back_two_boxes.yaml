@@ -48,3 +48,18 @@ movers:
     size: [0.9, 0.5, 1.2]
     texture: {name: crate, seed: 132}
     script: {type: rotate, centre: [6.2, -1.7], yaw_rate_deg_s: 25}
+
+# The acceptance of the multi-motion pipeline on the whole sequence (ctest scenario_seq5_forward_back_two_boxes,
+# label paper; docs/table1.md): the robot within 0.05 m and 0.5 deg in mode multi; every mover
+# within 0.08 m (origin against the box centre), 0.05 m after the best body-frame offset and
+# 1.5 deg, tracked over at least 90 % of the frames after its detection.
+expect:
+  mode: multi
+  bounds:
+    - {metric: robot.failed, max: 0}
+    - {metric: robot.rmse_position_m, max: 0.05}
+    - {metric: robot.rmse_rotation_deg, max: 0.5}
+    - {metric: "objects[*].rmse_position_m", max: 0.08}
+    - {metric: "objects[*].rmse_position_offset_m", max: 0.05}
+    - {metric: "objects[*].rmse_rotation_deg", max: 1.5}
+    - {metric: "objects[*].coverage_after_detection", min: 0.9}
