@@ -182,6 +182,7 @@ FieldList Fields(RunOptions& o) {
       {"tracking.scan.min_gain_chi2", &t.scan.min_gain_chi2},
       {"tracking.scan.grow_rounds", &t.scan.grow_rounds},
       {"tracking.scan.grow_margin_chi2", &t.scan.grow_margin_chi2},
+      {"tracking.scan.shed_margin_chi2", &t.scan.shed_margin_chi2},
       {"tracking.object_extent_m", &t.object_extent_m},
       {"tracking.retire_after_keyframes", &t.retire_after_keyframes},
       {"tracking.ground_band_m", &t.ground_band_m},

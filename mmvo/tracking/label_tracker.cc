@@ -370,6 +370,7 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
                               const std::vector<std::vector<FeatureMatch>>& window_matches,
                               std::vector<int>* labels, std::vector<uint8_t>* verified) {
   if (!b.valid) return;
+  ShedStaticPoints(b, window_matches, labels, verified);
   std::vector<int> candidates;
   for (size_t i = 0; i < b.matches.size(); ++i) {
     if ((*labels)[b.matches[i].to] == LabelRegistry::kStatic) candidates.push_back(int(i));
@@ -427,6 +428,33 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
     }
     join(GrowMover(b.correspondences, own, still_static, motion, b.static_motion, options_.scan),
          label);
+  }
+}
+
+void LabelTracker::ShedStaticPoints(const LongBaseline& b,
+                                    const std::vector<std::vector<FeatureMatch>>& window_matches,
+                                    std::vector<int>* labels, std::vector<uint8_t>* verified) {
+  std::vector<uint8_t> shed(labels->size(), 0);
+  for (const auto& [label, motion] : b.mover_motions) {
+    if (!registry_.IsLive(label) || registry_.IsCandidate(label)) continue;
+    std::vector<int> members;
+    for (size_t i = 0; i < b.matches.size(); ++i) {
+      if ((*labels)[b.matches[i].to] == label) members.push_back(int(i));
+    }
+    for (int i : ShedStatic(b.correspondences, members, motion, b.static_motion, options_.scan)) {
+      const int f = b.matches[i].to;
+      (*labels)[f] = LabelRegistry::kStatic, (*verified)[f] = 1, shed[f] = 1;
+    }
+  }
+  // The window's key frames learn it too: their votes for the mover would bring it back.
+  for (size_t j = 0; j < window_matches.size(); ++j) {
+    for (const FeatureMatch& m : window_matches[j]) {
+      int& old = history_[j].labels[m.from];
+      if (shed[m.to] && old > LabelRegistry::kStatic) {
+        old = LabelRegistry::kStatic;
+        history_[j].verified[m.from] = 1;
+      }
+    }
   }
 }
 

@@ -159,6 +159,11 @@ class LabelTracker {
   // The groups of static points that the scan finds moving apart join the mover whose motion
   // they share, or become new candidates; the window's key frames learn their label too (the
   // scan saw them move over the whole baseline).
+  // A confirmed mover's points that move with the static world over the long baseline, and not
+  // with the mover, take the static label (ShedStatic), here and in the window's key frames.
+  void ShedStaticPoints(const LongBaseline& baseline,
+                        const std::vector<std::vector<FeatureMatch>>& window_matches,
+                        std::vector<int>* labels, std::vector<uint8_t>* verified);
   void ScanStatic(const StereoFrame& frame, const LongBaseline& baseline,
                   const std::vector<std::vector<FeatureMatch>>& window_matches,
                   std::vector<int>* labels, std::vector<uint8_t>* verified);

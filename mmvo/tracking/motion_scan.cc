@@ -70,6 +70,7 @@ std::string MotionScanOptions::Check() const {
   if (grow_rounds < 0 || !(grow_margin_chi2 >= 0)) {
     return "grow_rounds and grow_margin_chi2 must be >= 0";
   }
+  if (!(shed_margin_chi2 >= 0)) return "shed_margin_chi2 must be >= 0 (0: none shed)";
   return "";
 }
 
@@ -191,6 +192,24 @@ std::vector<int> GrowMover(std::span<const Correspondence> c, std::span<const in
   }
   std::sort(grown.begin(), grown.end());
   return grown;
+}
+
+std::vector<int> ShedStatic(std::span<const Correspondence> c, std::span<const int> mover_points,
+                            const Pose3& mover_motion, const Pose3& static_motion,
+                            const MotionScanOptions& o) {
+  CheckOptions(o, "motion scan options");
+  std::vector<int> shed;
+  if (o.shed_margin_chi2 == 0) return shed;
+  for (int i : mover_points) {
+    if (i < 0 || i >= int(c.size())) throw std::invalid_argument("ShedStatic: bad index");
+    const double fixed = NormalisedResidual2(c[i], static_motion);
+    if (fixed <= o.inlier_chi2 &&
+        NormalisedResidual2(c[i], mover_motion) - fixed >= o.shed_margin_chi2) {
+      shed.push_back(i);
+    }
+  }
+  std::sort(shed.begin(), shed.end());
+  return shed;
 }
 
 bool FitStaticMotion(std::span<const Correspondence> c, std::span<const int> static_points,

@@ -41,6 +41,9 @@ struct MotionScanOptions {
   double grow_margin_chi2 = 9;       // a static point next to a mover joins it when the mover's
                                      // motion fits it by this much better than the static one
                                      // [chi-square]
+  double shed_margin_chi2 = 9;       // a mover's point that the static motion fits (inlier_chi2) by
+                                     // this much better than the mover's own is static (ShedStatic;
+                                     // 0: none shed) [chi-square]
   std::string Check() const;         // empty when valid
 };
 
@@ -69,6 +72,16 @@ std::vector<int> GrowMover(std::span<const Correspondence> correspondences,
                            const Pose3& mover_motion, const Pose3& static_motion,
                            const MotionScanOptions& options);
 
+// The points of `mover_points` that move with the static world and not with their mover: within
+// inlier_chi2 of `static_motion` and fitting it by shed_margin_chi2 better than `mover_motion`
+// (none when shed_margin_chi2 is 0). GrowMover's converse: kNN and the window's votes give a
+// mover the floor around it and the background at its silhouette, and such points, fixed in the
+// ground, hold the mover's own odometry back (a box turning in place before a robot that stands
+// still turns less and less). Near a spinning box's axis both motions fit and the point stays.
+// Ascending indices.
+std::vector<int> ShedStatic(std::span<const Correspondence> correspondences,
+                            std::span<const int> mover_points, const Pose3& mover_motion,
+                            const Pose3& static_motion, const MotionScanOptions& options);
 // The groups of `candidates` (indices into `correspondences`, normally the points labelled
 // static) that move apart from `static_motion`, largest first. Throws std::invalid_argument for
 // invalid options or an index out of range.

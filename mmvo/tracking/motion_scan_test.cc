@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 
@@ -125,6 +126,35 @@ TEST(MotionScan, AMoverGrowsOverTheStaticPointsThatMoveWithIt) {
   MotionScanOptions near;
   near.neighbour_radius_m = 0.01, near.neighbour_radius_per_m = 0;
   EXPECT_TRUE(GrowMover(c, far, rest, box, Robot(), near).empty());
+}
+
+// A box turning in place (0.2 rad about its vertical axis, on top of the robot's motion) under
+// whose label a patch of the background 2 m behind it was put: the patch moves with the static
+// world and is shed; the box's own points stay, also those at its axis, which both motions fit.
+TEST(MotionScan, ShedStaticGivesBackTheBackgroundUnderAMoversLabel) {
+  std::mt19937 rng(7);
+  std::vector<Correspondence> c;
+  const Vec3 axis_at(0.5, 0, 3);
+  const Pose3 turn =
+      MakePose(Mat3::Identity(), axis_at) *
+      MakePose(Eigen::AngleAxisd(0.2, Vec3::UnitY()).toRotationMatrix(), Vec3::Zero()) *
+      MakePose(Mat3::Identity(), -axis_at);
+  const Pose3 box = Robot() * turn;
+  AddBody(axis_at, Vec3(0.4, 0.4, 0.4), box, 40, rng, &c);              // 0-39
+  AddBody(Vec3(0.5, 0, 5), Vec3(0.3, 0.3, 0.1), Robot(), 10, rng, &c);  // 40-49, fixed
+  AddBody(axis_at, Vec3(0.01, 0.3, 0.01), box, 5, rng, &c);             // 50-54, at the axis
+  const std::vector<int> label = All(c.size());
+  const std::vector<int> shed = ShedStatic(c, label, box, Robot(), {});
+  std::vector<int> background(10);
+  std::iota(background.begin(), background.end(), 40);
+  EXPECT_EQ(shed, background);
+  MotionScanOptions none;
+  none.shed_margin_chi2 = 0;
+  EXPECT_TRUE(ShedStatic(c, label, box, Robot(), none).empty());
+  // A mover that moves as the static world does (it stands still) sheds nothing.
+  EXPECT_TRUE(ShedStatic(c, label, Robot(), Robot(), {}).empty());
+  EXPECT_THROW(ShedStatic(c, std::vector<int>{int(c.size())}, box, Robot(), {}),
+               std::invalid_argument);
 }
 
 TEST(MotionScan, RejectsBadInput) {
