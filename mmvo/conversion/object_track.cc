@@ -27,6 +27,31 @@ Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previou
   return best;
 }
 
+// The turn about `up` of a pose's x axis [rad].
+double YawAbout(const Pose3& pose, const Vec3& up) {
+  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  const Vec3 x = pose.linear().col(0);
+  return std::atan2(e2.dot(x), e1.dot(x));
+}
+
+// How a body moved along poses [from, to] of a trajectory: the direction about `up` in which
+// its origin travelled, less its mean heading (yaw about up) over them, when it travelled at
+// least `min_m` along the floor [rad]. A box carried or driven along one of its axes keeps this
+// up to quarter turns while its path turns.
+std::optional<double> TravelAgainstHeading(const Trajectory& trajectory, size_t from, size_t to,
+                                           const Vec3& up, double min_m) {
+  Vec3 d = trajectory[to].pose.translation() - trajectory[from].pose.translation();
+  d -= up * up.dot(d);
+  if (d.norm() < min_m) return std::nullopt;
+  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  const double first_yaw = YawAbout(trajectory[from].pose, up);
+  double sum = 0;  // of the yaws unwrapped about the first
+  for (size_t i = from; i <= to; ++i) {
+    sum += std::remainder(YawAbout(trajectory[i].pose, up) - first_yaw, 2 * M_PI);
+  }
+  return std::atan2(e2.dot(d), e1.dot(d)) - (first_yaw + sum / double(to - from + 1));
+}
+
 // The centroid of an odometry's map points (zero for none).
 Vec3 MapCentroid(const LocalMap& map) {
   Vec3 sum = Vec3::Zero();
@@ -83,6 +108,9 @@ std::string ObjectTrackOptions::Check() const {
   if (!(face_heading_jump_deg >= 0)) return "face_heading_jump_deg must be >= 0";
   if (!(face_heading_turn_accel_deg_s2 >= 0)) return "face_heading_turn_accel_deg_s2 must be >= 0";
   if (!(gate_margin_m >= 0)) return "gate_margin_m must be >= 0";
+  if (!(travel_window_s > 0 && travel_min_m > 0)) {
+    return "travel_window_s and travel_min_m must be > 0";
+  }
   if (!(on_floor_max_tilt_deg >= 0 && on_floor_max_tilt_deg <= 180)) {
     return "on_floor_max_tilt_deg must be in [0, 180]";
   }
@@ -403,6 +431,54 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   }
 }
 
+void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_t>& pose_index,
+                                 const std::vector<bool>& on_floor) const {
+  const double window = options_.travel_window_s;
+  int quarters = 0;  // the turn of the segments so far, which later ones continued
+  for (size_t first = 0, end = 0; first < trajectory->size(); first = end) {
+    const int segment = poses_[pose_index[first]].segment;
+    while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
+    if (first == 0) continue;
+    const int before_segment = poses_[pose_index[first - 1]].segment;
+    if (!on_floor[size_t(segment)] || !on_floor[size_t(before_segment)]) {
+      quarters = 0;  // a body off the floor continued its axes freely
+      continue;
+    }
+    const Segment& s = segments_[size_t(segment)];
+    const Vec3 up =
+        (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
+    Trajectory& t = *trajectory;
+    // The last poses before the gap (back to the segment's start) and the first after it.
+    size_t before = first - 1;
+    while (before > 0 && poses_[pose_index[before - 1]].segment == before_segment &&
+           t[first - 1].time_s - t[before - 1].time_s <= window) {
+      --before;
+    }
+    size_t after = first;
+    while (after + 1 < end && t[after + 1].time_s - t[first].time_s <= window) ++after;
+    const std::optional<double> travel_before =
+        TravelAgainstHeading(t, before, first - 1, up, options_.travel_min_m);
+    const std::optional<double> travel_after =
+        TravelAgainstHeading(t, first, after, up, options_.travel_min_m);
+    int turn = 0;
+    if (travel_before && travel_after) {
+      // The quarter turns of the axes after the gap (those of the segments before included)
+      // that keep the body's path along the same body axis.
+      turn = int(std::lround(
+          std::remainder(*travel_after - quarters * M_PI / 2 - *travel_before, 2 * M_PI) /
+          (M_PI / 2)));
+    }
+    quarters += turn;
+    if (quarters % 4 == 0) continue;
+    // The body axes turn about the body's up (its origin stays): right-multiplied.
+    for (size_t i = first; i < end; ++i) {
+      Pose3& pose = t[i].pose;
+      const Vec3 up_body = pose.linear().transpose() * up;
+      pose.linear() = pose.linear() * AxisAngle(up_body, quarters * M_PI / 2);
+    }
+  }
+}
+
 std::vector<Vec3> ObjectTrack::PointsOnPoses(const Segment& segment, const Trajectory& trajectory,
                                              const std::vector<long>& trajectory_of) const {
   // The map was built along the odometry, whose turn drifted, and the poses were turned onto
@@ -542,6 +618,7 @@ Trajectory ObjectTrack::BuildPoses(OriginMethod method, bool online,
   }
   if (options_.face_heading && method == OriginMethod::kBoxCentre) {
     TurnOntoFaces(&trajectory, pose_index, on_floor, online);
+    if (!online && options_.gap_turn_from_travel) TurnWithTravel(&trajectory, pose_index, on_floor);
     if (!online && options_.face_heading_recentre) {
       std::vector<std::optional<ObjectShape>> refits =
           RecentreOnPoses(&trajectory, pose_index, on_floor);

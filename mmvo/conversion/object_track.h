@@ -72,7 +72,15 @@ struct ObjectTrackOptions {
   // whose faces were measured), when those are at least this share of its points.
   bool face_heading_recentre = true;
   double face_heading_recentre_min_share = 0.5;  // [0..1]
-  std::string Check() const;                     // empty when valid
+  // Offline, across a gap between segments on the floor, the body's axes continue by the
+  // quarter turn that makes its turn over the gap that of its path: the direction it travelled
+  // over its last poses before and its first poses after (a box is moved along one of its
+  // axes: a carried or driven box turns with its path). Without it, or where the body did not
+  // travel far enough on either side, by the quarter turn nearest to no turn.
+  bool gap_turn_from_travel = true;
+  double travel_window_s = 1.0;  // the poses a travel direction is taken over [s]
+  double travel_min_m = 0.15;    // the least distance over them that gives a direction [m]
+  std::string Check() const;     // empty when valid
 };
 
 // How far a stereo point lies beyond a body's sphere (centre, radius; negative: inside), where
@@ -168,6 +176,11 @@ class ObjectTrack {
   void TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,
                      const std::vector<bool>& on_floor, bool online) const;
   ObjectShape Shape(const Segment& segment, OriginMethod method) const;
+  // Turns the poses of each segment on the floor after a gap by the quarter turns that make the
+  // body's turn over the gap its path's (gap_turn_from_travel); later segments, whose axes
+  // continued the turned ones, turn with them.
+  void TurnWithTravel(Trajectory* trajectory, const std::vector<size_t>& pose_index,
+                      const std::vector<bool>& on_floor) const;
   // Poses(), and with `recentred` the refit box of each segment (none where not refitted).
   Trajectory BuildPoses(OriginMethod method, bool online,
                         std::vector<std::optional<ObjectShape>>* recentred) const;

@@ -324,6 +324,47 @@ TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
   EXPECT_EQ(track.stats().tracked, 60 - 13);
 }
 
+// A box with a square footprint drives away from the camera, is hidden for 10 frames while it
+// turns a corner (a quarter turn to its left, about the vertical), and comes back driving
+// across the view: its new looks start a new segment. Its faces give its heading up to a
+// quarter turn only; the turn of its path tells which.
+Pose3 CornerBoxPose(int frame, double side) {
+  constexpr int kCorner = 30;
+  if (frame < kCorner) return MakePose(Mat3::Identity(), Vec3(side, 0.5, 3.0 + 0.015 * frame));
+  // Optical axes (y down): turning left about the vertical takes +z (ahead) to -x.
+  return MakePose(AxisAngle(Vec3(0, -1, 0), M_PI / 2),
+                  Vec3(side - 0.015 * (frame - kCorner), 0.5, 3.0 + 0.015 * kCorner));
+}
+
+TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePath) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> before = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  const std::vector<SyntheticWorld> after = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 9)};  // new looks
+  for (bool from_travel : {true, false}) {
+    ObjectTrackOptions options;
+    options.relocalise_attempts = 3;
+    options.gap_turn_from_travel = from_travel;
+    ObjectTrack track(StereoRig{}, options);
+    for (int i = 0; i < 70; ++i) {
+      const bool hidden = i >= 25 && i < 35;
+      const Scene s = Observe(corridor, i < 30 ? before : after, {0.3}, i,
+                              hidden ? std::set<int>{1} : std::set<int>{}, CornerBoxPose);
+      std::vector<uint8_t> usable(s.labels.size());
+      for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+      track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+    }
+    ASSERT_EQ(track.stats().segments, 2);
+    const auto [position, rotation] =
+        WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.3, 0, CornerBoxPose);
+    EXPECT_LT(position, 0.05) << "from_travel " << from_travel;
+    if (from_travel) {
+      EXPECT_LT(rotation, 2 * M_PI / 180) << "the quarter turn of the path";
+    } else {
+      EXPECT_GT(rotation, 80 * M_PI / 180) << "the quarter turn nearest to none: no turn";
+    }
+  }
+}
+
 TEST(ObjectTrackOptions, BadValuesAreRejected) {
   ObjectTrackOptions o;
   EXPECT_EQ(o.Check(), "");
@@ -346,6 +387,9 @@ TEST(ObjectTrackOptions, BadValuesAreRejected) {
   EXPECT_NE(o.Check(), "");
   o = {};
   o.face_heading_recentre_min_share = 1.5;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.travel_min_m = 0;
   EXPECT_NE(o.Check(), "");
   ObjectTrackerOptions t;
   t.origin = "middle";
