@@ -54,14 +54,11 @@ void ExpectWithinBounds(const Evaluation& e, const Bounds& b) {
 }
 
 // The first 15 s of sequence III: the box walks ahead of the robot, slowly at first
-// (0.06-0.16 m/s in the first 7 s). The robot's bounds, detection, ID switches and false
-// objects are the acceptance's; misclassification is not met on this stretch yet (measured
-// 3.06 %; acceptance 3 %), so its bound guards today's figure against regression and moves
-// down as the method improves.
+// (0.06-0.16 m/s in the first 7 s). The robot's bounds, misclassification (measured 1.72 %),
+// detection, ID switches and false objects are the acceptance's.
 TEST(Gate, StartOfSequenceThree) {
   Bounds b;
   b.max_id_switches = 1;
-  b.max_misclassification = 0.035;
   b.max_false_objects = 0;
   ExpectWithinBounds(SimulateRunEvaluate("scenarios/paper/seq3_l_shaped_one_box.yaml", 450), b);
 }
