@@ -27,11 +27,15 @@ Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previou
   return best;
 }
 
+// The direction of `v` about `up`, from up.unitOrthogonal() [rad].
+double DirectionAbout(const Vec3& v, const Vec3& up) {
+  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  return std::atan2(e2.dot(v), e1.dot(v));
+}
+
 // The turn about `up` of a pose's x axis [rad].
 double YawAbout(const Pose3& pose, const Vec3& up) {
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
-  const Vec3 x = pose.linear().col(0);
-  return std::atan2(e2.dot(x), e1.dot(x));
+  return DirectionAbout(pose.linear().col(0), up);
 }
 
 // How a body moved along poses [from, to] of a trajectory: the direction about `up` in which
@@ -43,13 +47,12 @@ std::optional<double> TravelAgainstHeading(const Trajectory& trajectory, size_t 
   Vec3 d = trajectory[to].pose.translation() - trajectory[from].pose.translation();
   d -= up * up.dot(d);
   if (d.norm() < min_m) return std::nullopt;
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
   const double first_yaw = YawAbout(trajectory[from].pose, up);
   double sum = 0;  // of the yaws unwrapped about the first
   for (size_t i = from; i <= to; ++i) {
     sum += std::remainder(YawAbout(trajectory[i].pose, up) - first_yaw, 2 * M_PI);
   }
-  return std::atan2(e2.dot(d), e1.dot(d)) - (first_yaw + sum / double(to - from + 1));
+  return DirectionAbout(d, up) - (first_yaw + sum / double(to - from + 1));
 }
 
 // The centroid of an odometry's map points (zero for none).
@@ -376,7 +379,6 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
                                                      size_t first, size_t end,
                                                      const Vec3& up) const {
   const double min_sigma = options_.face_heading_min_sigma_deg * M_PI / 180;
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
   std::vector<OffsetSample> samples;
   std::optional<double> last_offset;
   for (size_t i = first; i < end; ++i) {
@@ -384,8 +386,7 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
     const ObjectPose& tracked = poses_[pose_index[i]];
     OffsetSample sample{trajectory[i].time_s, std::nullopt, 0, tracked.jumped};
     // The turn about up of the pose's x axis, unwrapped along the segment.
-    const Vec3 x = pose.linear().col(0);
-    const double yaw = std::atan2(e2.dot(x), e1.dot(x));
+    const double yaw = YawAbout(pose, up);
     sample.odometry_yaw_rad =
         samples.empty() ? yaw
                         : samples.back().odometry_yaw_rad +
