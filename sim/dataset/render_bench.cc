@@ -18,32 +18,41 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+// Seconds and primary rays of each configuration, summed over the frames.
 struct Timing {
-  double fps = 0;
-  double mrays = 0;
+  double seconds = 0;
+  uint64_t rays = 0;
+  void Add(Clock::time_point start, uint64_t cast) {
+    seconds += Seconds(start, Clock::now());
+    rays += cast;
+  }
 };
 
-Timing TimeRenderer(const Scenario& scenario, int samples_per_axis, const RenderBenchOptions& o) {
-  Scenario s = scenario;
-  s.camera.supersampling = samples_per_axis;
-  FrameSource source(s, true);
-  source.Render(o.first_frame);  // warm caches and first-touch allocations
-  const uint64_t rays0 = source.rays_cast();
-  const auto start = Clock::now();
-  for (int i = 0; i < o.frames; ++i) source.Render(o.first_frame + i);
-  const double elapsed = Seconds(start, Clock::now());
-  return {o.frames / elapsed, (source.rays_cast() - rays0) / elapsed * 1e-6};
-}
-
-double TimeRaw(const Scenario& scenario, const RenderBenchOptions& o) {
-  FrameSource source(scenario, true);
-  source.renderer()->CastRawStereo(source.State(o.first_frame));  // warm-up
-  uint64_t rays = 0;
-  const auto start = Clock::now();
+// The raw cast, the renderer at 1 spp and at 4 spp take turns frame by frame, so that a change
+// in the machine's speed during the run (other tenants, frequency) weighs on all three alike.
+void TimeInterleaved(const Scenario& scenario, const RenderBenchOptions& o, Timing& raw,
+                     Timing& one, Timing& four) {
+  Scenario s1 = scenario, s4 = scenario;
+  s1.camera.supersampling = 1;
+  s4.camera.supersampling = 2;
+  FrameSource source1(s1, true), source4(s4, true);
+  // Warm caches and first-touch allocations.
+  source1.renderer()->CastRawStereo(source1.State(o.first_frame));
+  source1.Render(o.first_frame);
+  source4.Render(o.first_frame);
   for (int i = 0; i < o.frames; ++i) {
-    rays += source.renderer()->CastRawStereo(source.State(o.first_frame + i));
+    const int frame = o.first_frame + i;
+    auto start = Clock::now();
+    raw.Add(start, source1.renderer()->CastRawStereo(source1.State(frame)));
+    const uint64_t rays1 = source1.rays_cast();
+    start = Clock::now();
+    source1.Render(frame);
+    one.Add(start, source1.rays_cast() - rays1);
+    const uint64_t rays4 = source4.rays_cast();
+    start = Clock::now();
+    source4.Render(frame);
+    four.Add(start, source4.rays_cast() - rays4);
   }
-  return rays / Seconds(start, Clock::now()) * 1e-6;
 }
 
 // Lidar scans/s, one thread (a scan is 1081 single rays, cast in order): the poses of every
@@ -75,15 +84,13 @@ RenderBenchResult BenchRender(const Scenario& scenario, const RenderBenchOptions
   r.frames = options.frames;
   r.lidar_beams = scenario.lidar.beams;
   tbb::task_arena arena(options.threads);
-  arena.execute([&] {
-    r.raw_embree_mrays_per_s = TimeRaw(scenario, options);
-    const Timing one = TimeRenderer(scenario, 1, options);
-    const Timing four = TimeRenderer(scenario, 2, options);
-    r.stereo_fps_1spp = one.fps;
-    r.mrays_per_s_1spp = one.mrays;
-    r.stereo_fps_4spp = four.fps;
-    r.mrays_per_s_4spp = four.mrays;
-  });
+  Timing raw, one, four;
+  arena.execute([&] { TimeInterleaved(scenario, options, raw, one, four); });
+  r.raw_embree_mrays_per_s = raw.rays / raw.seconds * 1e-6;
+  r.stereo_fps_1spp = options.frames / one.seconds;
+  r.mrays_per_s_1spp = one.rays / one.seconds * 1e-6;
+  r.stereo_fps_4spp = options.frames / four.seconds;
+  r.mrays_per_s_4spp = four.rays / four.seconds * 1e-6;
   r.lidar_scans = 4 * options.frames;
   r.lidar_scans_per_s = TimeLidar(scenario, options, r.lidar_scans);
   r.ratio = r.mrays_per_s_1spp / r.raw_embree_mrays_per_s;

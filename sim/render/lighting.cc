@@ -4,6 +4,32 @@
 #include <cmath>
 
 namespace sim {
+namespace {
+
+constexpr int kLanes = LightGrid::kBatchLanes;
+
+// Irradiance's sum over one panel for the lanes of `lanes` (the others add nothing), with its
+// arithmetic (and Eigen's order for the 3-vector dots, x + (y + z)), so the sums match.
+[[gnu::target_clones("avx2", "default")]] void AddPanel(
+    const PointLight& light, float reach2, float inv_reach2, const float* __restrict px,
+    const float* __restrict py, const float* __restrict pz, const float* __restrict nx,
+    const float* __restrict ny, const float* __restrict nz, const int32_t* __restrict lanes,
+    float* __restrict e) {
+  const float lx = light.position.x(), ly = light.position.y(), lz = light.position.z();
+  const float intensity = light.intensity;
+  for (int i = 0; i < kLanes; ++i) {
+    const float tx = lx - px[i], ty = ly - py[i], tz = lz - pz[i];
+    const float d2 = tx * tx + (ty * ty + tz * tz);
+    const float facing = nx[i] * tx + (ny[i] * ty + nz[i] * tz);
+    // Irradiance's skip test, without branches (the inputs are finite).
+    const bool lit = (lanes[i] != 0) & (d2 < reach2) & (tz > 0) & (facing > 0);
+    const float w = 1.0f - d2 * inv_reach2;
+    const float add = intensity * tz * facing * (w * w) / (d2 * d2);
+    e[i] += lit ? add : 0.0f;
+  }
+}
+
+}  // namespace
 
 LightGrid::LightGrid(const std::vector<PointLight>& lights, float ambient, float reach_m)
     : lights_(lights),
@@ -52,6 +78,33 @@ float LightGrid::Irradiance(const Vec3f& p, const Vec3f& n) const {
     e += light.intensity * to_light.z() * facing * (w * w) / (d2 * d2);
   }
   return e;
+}
+
+}  // namespace sim
+
+namespace sim {
+
+[[gnu::target_clones("avx2", "default")]] void LightGrid::IrradianceBatch(
+    const float* const point[3], const float* const normal[3], float* irradiance) const {
+  alignas(64) int32_t cell[kLanes], lanes[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    irradiance[i] = ambient_;
+    const int cx = int((point[0][i] - x0_) / cell_m_), cy = int((point[1][i] - y0_) / cell_m_);
+    cell[i] = (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) ? -1 : cy * nx_ + cx;
+  }
+  // One pass over the panels per distinct cell (a 4 x 4 pixel block mostly sees one).
+  for (int first = 0; first < kLanes; ++first) {
+    const int c = cell[first];
+    if (c < 0) continue;
+    for (int i = 0; i < kLanes; ++i) lanes[i] = cell[i] == c;
+    for (int i = first; i < kLanes; ++i) {
+      if (cell[i] == c) cell[i] = -1;
+    }
+    for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      AddPanel(lights_[cell_lights_[k]], reach2_, inv_reach2_, point[0], point[1], point[2],
+               normal[0], normal[1], normal[2], lanes, irradiance);
+    }
+  }
 }
 
 }  // namespace sim

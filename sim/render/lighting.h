@@ -14,6 +14,12 @@ class LightGrid {
   LightGrid(const std::vector<PointLight>& lights, float ambient, float reach_m = 5.0f);
   // Irradiance (ambient + panels) at a point with a unit normal facing the viewer.
   float Irradiance(const Vec3f& point, const Vec3f& normal) const;
+  // Irradiance at kBatchLanes points at once (points and unit normals as x, y, z arrays):
+  // irradiance[i] equals Irradiance(point i, normal i) bit for bit. Lanes in one grid cell
+  // share the loop over its panels, vectorised over the lanes.
+  static constexpr int kBatchLanes = 16;
+  void IrradianceBatch(const float* const point[3], const float* const normal[3],
+                       float* irradiance) const;
 
  private:
   std::vector<PointLight> lights_;

@@ -11,6 +11,36 @@ namespace {
 
 constexpr int kEncodeSteps = 65536;
 constexpr int kQuantileBits = 12;
+constexpr int kLanes = Sensor::kBatchLanes;
+
+// Float offset of a pixel centre from the principal point, as Vignetting computes it.
+float CentreOffset(int x, double c) { return float(x + 0.5 - c); }
+
+// Expose's arithmetic after the table and noise lookups, over the lanes.
+struct ExposeLanes {
+  alignas(64) float radiance[kLanes], dx2[kLanes], dy2[kLanes];
+  alignas(64) float shot[kLanes], read[kLanes];
+  alignas(64) int32_t code[kLanes];  // index into the encoding table
+};
+
+[[gnu::target_clones("avx2", "default")]] void ExposeArithmetic(ExposeLanes& lanes, float gain,
+                                                                float vignetting, float inv_corner2,
+                                                                bool noise, float full_well,
+                                                                float read_noise) {
+  for (int i = 0; i < kLanes; ++i) {
+    const float vig = 1.0f - vignetting * (lanes.dx2[i] + lanes.dy2[i]) * inv_corner2;
+    float signal = std::max(0.0f, lanes.radiance[i] * gain * vig);
+    if (noise) {
+      const float electrons = std::min(signal, 1.5f) * full_well;
+      signal = (electrons + std::sqrt(electrons) * lanes.shot[i] + read_noise * lanes.read[i]) /
+               full_well;
+    }
+    const float clamped = std::clamp(signal, 0.0f, 1.0f);
+    lanes.code[i] = int32_t(clamped * kEncodeSteps + 0.5f);
+  }
+}
+
+float Sq(float x) { return x * x; }
 
 // Inverse of the standard normal CDF by bisection on erfc (once, at construction).
 double NormalQuantile(double p) {
@@ -36,6 +66,8 @@ Sensor::Sensor(const CameraModel& camera)
     encode_[i] =
         uint8_t(std::lround(255.0 * std::pow(double(i) / kEncodeSteps, 1.0 / camera.gamma)));
   }
+  for (int x = 0; x < camera.width; ++x) dx2_.push_back(Sq(CentreOffset(x, camera.cx)));
+  for (int y = 0; y < camera.height; ++y) dy2_.push_back(Sq(CentreOffset(y, camera.cy)));
   normal_quantiles_.resize(1 << kQuantileBits);
   for (int i = 0; i < (1 << kQuantileBits); ++i) {
     normal_quantiles_[i] = float(NormalQuantile((i + 0.5) / (1 << kQuantileBits)));
@@ -43,7 +75,7 @@ Sensor::Sensor(const CameraModel& camera)
 }
 
 float Sensor::Vignetting(int x, int y) const {
-  const float dx = float(x + 0.5 - camera_.cx), dy = float(y + 0.5 - camera_.cy);
+  const float dx = CentreOffset(x, camera_.cx), dy = CentreOffset(y, camera_.cy);
   return 1.0f - float(camera_.vignetting) * (dx * dx + dy * dy) * inv_corner2_;
 }
 
@@ -58,6 +90,40 @@ uint8_t Sensor::Expose(float radiance, int x, int y, uint64_t noise_key) const {
   }
   const float clamped = std::clamp(signal, 0.0f, 1.0f);
   return encode_[int(clamped * kEncodeSteps + 0.5f)];
+}
+
+[[gnu::target_clones("avx2", "default")]] void Sensor::ExposeBlock(const float* radiance, int bx,
+                                                                   int by, uint64_t noise_key,
+                                                                   uint8_t* value) const {
+  ExposeLanes lanes;
+  alignas(64) int32_t x[kLanes], y[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    x[i] = std::min(bx + (i & 3), camera_.width - 1);
+    y[i] = std::min(by + (i >> 2), camera_.height - 1);
+  }
+  for (int i = 0; i < kLanes; ++i) {
+    lanes.radiance[i] = radiance[i];
+    lanes.dx2[i] = dx2_[x[i]], lanes.dy2[i] = dy2_[y[i]];
+  }
+  if (camera_.noise) {
+    // The hashes over the lanes (AVX2 has no 64-bit multiply, but the emulated one is still
+    // faster than one hash at a time), then the table loads.
+    alignas(64) uint32_t shot[kLanes], read[kLanes];
+    constexpr uint64_t kQuantileMask = (1u << kQuantileBits) - 1;
+    const uint64_t width = uint64_t(camera_.width);
+    for (int i = 0; i < kLanes; ++i) {
+      const uint64_t h = Mix64(noise_key ^ (uint64_t(y[i]) * width + uint64_t(x[i])));
+      shot[i] = uint32_t(h & kQuantileMask);
+      read[i] = uint32_t((h >> 32) & kQuantileMask);
+    }
+    for (int i = 0; i < kLanes; ++i) {
+      lanes.shot[i] = normal_quantiles_[shot[i]];
+      lanes.read[i] = normal_quantiles_[read[i]];
+    }
+  }
+  ExposeArithmetic(lanes, float(camera_.exposure_gain), float(camera_.vignetting), inv_corner2_,
+                   camera_.noise, full_well_, read_noise_);
+  for (int i = 0; i < kLanes; ++i) value[i] = encode_[lanes.code[i]];
 }
 
 }  // namespace sim

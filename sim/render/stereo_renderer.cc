@@ -7,6 +7,7 @@
 
 #include "sim/render/random.h"
 #include "sim/render/sensor.h"
+#include "sim/render/shading.h"
 
 namespace sim {
 namespace {
@@ -15,15 +16,7 @@ constexpr int kBlock = 4;  // 4x4 pixels = one 16-ray packet
 constexpr int kTile = 16;  // tiles of 16x16 pixels are the parallel work items
 constexpr float kMaxDepth_mm = 65535.0f;
 
-using Mat34f = Eigen::Matrix<float, 3, 4>;
-
 Mat34f ToMat34f(const Pose3& pose) { return pose.matrix().topRows<3>().cast<float>(); }
-
-// Where in the 3-step shutter a ray time falls: steps (a, a + 1) and the blend between them.
-inline void ShutterSegment(float time, int& step, float& alpha) {
-  step = time < 0.5f ? 0 : 1;
-  alpha = time < 0.5f ? time * 2.0f : time * 2.0f - 1.0f;
-}
 
 }  // namespace
 
@@ -92,110 +85,6 @@ StereoFrame StereoRenderer::Render(const FrameState& state) {
 }
 
 namespace {
-
-// Everything a tile needs to shade hits, gathered once per view.
-struct ShadeContext {
-  const World* world;
-  const LightGrid* lights;
-  const Mat34f* object_from_world;
-  const Eigen::Matrix3f* world_from_object_rot;
-  int movers;
-  int steps;
-  float pixel_footprint;  // world size of one pixel at unit z-depth [m] (1 / fx)
-};
-
-// A ray's hit on a surface. Every mesh is made of planar quads (Mesh::AddQuad), triangles
-// 2k and 2k + 1 forming quad k, so (instance, prim / 2) names the planar surface hit.
-struct SurfaceHit {
-  Vec3f point;
-  Vec3f dir;  // the ray direction (z = 1 in the camera, so t is the z-depth)
-  float t;
-  float time;
-  unsigned instance;
-  unsigned prim;
-  uint64_t Surface() const { return (uint64_t(instance) << 32) | (prim >> 1); }
-};
-
-inline bool GetHit(const RTCRayHit16& rh, int i, SurfaceHit& hit) {
-  if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) return false;
-  hit.dir = Vec3f(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-  hit.t = rh.ray.tfar[i];
-  hit.point = Vec3f(rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]) + hit.dir * hit.t;
-  hit.time = rh.ray.time[i];
-  hit.instance = rh.hit.instID[0][i];
-  hit.prim = rh.hit.primID[i];
-  return true;
-}
-
-// Outgoing radiance at a hit: textured Lambert surface lit by the ceiling panels, or an emitter.
-// footprint_pixels: how many pixels the shading point stands for along each axis (1 when
-// shading once per pixel, 1/n for one of n x n samples) sets the texture filter width.
-float Shade(const ShadeContext& ctx, const SurfaceHit& hit, float footprint_pixels) {
-  const Face* face;
-  Vec3f local = hit.point;
-  Vec3f normal;
-  if (hit.instance == EmbreeScene::kStaticInstance) {
-    face = &ctx.world->static_mesh.faces[hit.prim];
-    normal = face->normal;
-  } else {
-    const int k = int(hit.instance) - 1;
-    face = &ctx.world->mover_meshes[k].faces[hit.prim];
-    int step = 0;
-    float alpha = 0;
-    if (ctx.steps == 3) ShutterSegment(hit.time, step, alpha);
-    // Nearest shutter step for the texture frame: the blur between steps is sub-millimetre.
-    const int s = ctx.steps == 3 ? step + (alpha > 0.5f ? 1 : 0) : 0;
-    const Mat34f& m = ctx.object_from_world[s * ctx.movers + k];
-    local = m.leftCols<3>() * hit.point + m.col(3);
-    normal = ctx.world_from_object_rot[s * ctx.movers + k] * face->normal;
-  }
-  const Material& material = ctx.world->materials[face->material];
-  if (!material.texture) return material.emission;
-  const Vec3f d = local - face->origin;
-  const float dir_norm2 = hit.dir.squaredNorm();
-  const float facing = normal.dot(hit.dir);
-  if (facing > 0) normal = -normal;  // shade the side the ray sees
-  // |cos| of the viewing angle, floored so grazing hits do not blur without bound.
-  const float cos_view = std::max(std::abs(facing) / std::sqrt(dir_norm2), 0.05f);
-  const float footprint =
-      hit.t * std::sqrt(dir_norm2 / cos_view) * ctx.pixel_footprint * footprint_pixels;
-  const float albedo =
-      material.texture->Sample(d.dot(face->u_axis), d.dot(face->v_axis), footprint);
-  return albedo * ctx.lights->Irradiance(hit.point, normal);
-}
-
-// Texture footprint of a once-per-pixel shade, in pixels: the mip filter is about two of its
-// texels wide, so a 0.7-pixel texel makes the texture's blur match the pixel's own box rather
-// than doubling it (1.0 visibly softened walls and cost 10 % of the FAST corners).
-constexpr float kPixelShadeFootprint = 0.7f;
-
-// Multisample shading of one pixel: its n x n samples are grouped by the surface they hit and
-// each surface is shaded once, at the mean of its samples' hit points with a pixel-sized texture
-// footprint, weighted by its share of the samples. Edges between surfaces keep the full
-// n x n anti-aliasing; a pixel inside one surface costs one texture lookup instead of n x n
-// (the mip-mapped texture is already filtered to the pixel). Misses contribute no light.
-float ShadePixel(const ShadeContext& ctx, const SurfaceHit* hits, const bool* valid, int samples) {
-  float radiance = 0;
-  uint64_t done[64];
-  int groups = 0;
-  for (int s = 0; s < samples; ++s) {
-    if (!valid[s]) continue;
-    const uint64_t surface = hits[s].Surface();
-    if (std::find(done, done + groups, surface) != done + groups) continue;
-    done[groups++] = surface;
-    SurfaceHit mean = hits[s];
-    int count = 1;
-    for (int r = s + 1; r < samples; ++r) {
-      if (valid[r] && hits[r].Surface() == surface) {
-        mean.point += hits[r].point, mean.t += hits[r].t, ++count;
-      }
-    }
-    mean.point /= float(count);
-    mean.t /= float(count);
-    radiance += Shade(ctx, mean, kPixelShadeFootprint) * count;
-  }
-  return radiance / samples;
-}
 
 // Builds 16-ray packets over a 4x4 pixel block for one sample index of a view.
 class PacketMaker {
@@ -306,13 +195,9 @@ void StereoRenderer::StoreTruth(const RTCRayHit16& rh, const int* valid, int bx,
 void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFrame* truth) {
   const int n = camera_.supersampling, samples = n * n;
   const Tiling tiling(camera_.width, camera_.height);
-  const ShadeContext ctx{&world_,
-                         &lights_,
-                         object_from_world_.data(),
-                         world_from_object_rot_.data(),
-                         int(mover_ids_.size()),
-                         scene_.time_steps(),
-                         float(1.0 / camera_.fx)};
+  const ShadeContext ctx =
+      MakeShadeContext(world_, lights_, object_from_world_.data(), world_from_object_rot_.data(),
+                       int(mover_ids_.size()), scene_.time_steps(), float(1.0 / camera_.fx));
   const uint64_t view_key = HashKey(seed_, uint64_t(view.frame), uint64_t(view.camera));
   const PacketMaker packets(camera_, view.world_from_cam, view.motion_blur,
                             HashKey(view_key, uint64_t(RandomPurpose::kPixelJitter)));
@@ -327,27 +212,25 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
     // Per block: every sample's hit, pixel-major ([pixel * samples + sample]).
     std::vector<SurfaceHit> hits(size_t(16) * samples);
     std::unique_ptr<bool[]> hit_valid(new bool[size_t(16) * samples]);
+    MultisampleShader multisample;
     uint64_t rays = 0;
     tiling.ForEachBlock(tile, [&](int bx, int by) {
-      float radiance[16] = {};
+      alignas(64) float radiance[16] = {};
       for (int s = 0; s < samples; ++s) {
         packets.Make(bx, by, shared_truth ? -1 : s, rh, valid);
         Intersect(scene, valid, rh);
-        for (int i = 0; i < 16; ++i) {
-          rays += valid[i] ? 1 : 0;
-          if (samples == 1) {
-            SurfaceHit hit;
-            if (valid[i] && GetHit(rh, i, hit)) radiance[i] = Shade(ctx, hit, 1.0f);
-          } else {
+        for (int i = 0; i < 16; ++i) rays += valid[i] ? 1 : 0;
+        if (truth && shared_truth) StoreTruth(rh, valid, bx, by, *truth);
+        if (samples == 1) {
+          ShadePacket(ctx, rh, valid, radiance);
+        } else {
+          for (int i = 0; i < 16; ++i) {
             hit_valid[i * samples + s] = valid[i] && GetHit(rh, i, hits[i * samples + s]);
           }
         }
-        if (truth && shared_truth) StoreTruth(rh, valid, bx, by, *truth);
       }
       if (samples > 1) {
-        for (int i = 0; i < 16; ++i) {
-          radiance[i] = ShadePixel(ctx, &hits[i * samples], &hit_valid[i * samples], samples);
-        }
+        multisample.ShadeBlock(ctx, hits.data(), hit_valid.get(), samples, radiance);
       }
       if (truth && !shared_truth) {
         packets.Make(bx, by, -1, rh, valid);
@@ -355,15 +238,19 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
         for (int i = 0; i < 16; ++i) rays += valid[i] ? 1 : 0;
         StoreTruth(rh, valid, bx, by, *truth);
       }
-      for (int i = 0; i < 16; ++i) {
-        if (valid[i]) {
-          const int x = bx + (i & 3), y = by + (i >> 2);
-          image.at(x, y) = sensor_->Expose(radiance[i], x, y, noise_key);
-        }
-      }
+      ExposeBlock(radiance, bx, by, noise_key, image);
     });
     rays_cast_ += rays;
   });
+}
+
+void StereoRenderer::ExposeBlock(const float* radiance, int bx, int by, uint64_t noise_key,
+                                 mmvo::Image8& image) const {
+  alignas(64) uint8_t value[16];
+  sensor_->ExposeBlock(radiance, bx, by, noise_key, value);
+  const int columns = std::min(4, camera_.width - bx), rows = std::min(4, camera_.height - by);
+  for (int r = 0; r < rows; ++r)
+    std::copy(value + 4 * r, value + 4 * r + columns, &image.at(bx, by + r));
 }
 
 uint64_t StereoRenderer::CastRawStereo(const FrameState& state) {

@@ -55,6 +55,9 @@ class StereoRenderer {
   uint64_t CastRaw(const Pose3& world_from_cam);
   void StoreTruth(const RTCRayHit16& rh, const int* valid, int bx, int by,
                   StereoFrame& truth) const;
+  // The sensor's 8-bit values of a 4x4 block's radiance, stored inside the image.
+  void ExposeBlock(const float* radiance, int bx, int by, uint64_t noise_key,
+                   mmvo::Image8& image) const;
 
   const World& world_;
   CameraModel camera_;

@@ -13,3 +13,7 @@ target_link_libraries(texture_bench PRIVATE sim_texture benchmark::benchmark)
 # and documentation, not a test.
 add_executable(texture_preview texture_preview.cc)
 target_link_libraries(texture_preview PRIVATE sim_texture mmvo_io opencv_core opencv_features2d)
+
+# SampleBatch is vectorised by the compiler; see sim/render/CMakeLists.txt for the flags.
+set_source_files_properties(mip_texture.cc
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")

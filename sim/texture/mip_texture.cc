@@ -7,6 +7,15 @@
 #include <utility>
 
 namespace sim::texture_internal {
+
+// Per lane, the level a bilinear lookup reads.
+struct LaneLevels {
+  alignas(64) float per_m[MipTexture::kLanes];
+  alignas(64) int32_t mask[MipTexture::kLanes];
+  alignas(64) int32_t size[MipTexture::kLanes];
+  const uint16_t* texels[MipTexture::kLanes];  // the level's first texel
+};
+
 namespace {
 
 constexpr float kToUnit = 1.0f / 65535.0f;
@@ -38,6 +47,48 @@ std::vector<float> Reduce(const std::vector<float>& fine, int fine_size) {
     }
   }
   return coarse;
+}
+
+constexpr int kLanes = MipTexture::kLanes;
+
+// kLanes bilinear lookups, each at its own level, with MipTexture::Bilinear's arithmetic: the
+// addresses and weights over all lanes, the 16-bit loads lane by lane (there is no gather for
+// them), then the weights. int32 floors equal Bilinear's int64 ones for |x| < 2^31 texels.
+// Lanes whose `needed` is 0 load nothing (and get 0).
+[[gnu::target_clones("avx2", "default")]] void BilinearLanes(const LaneLevels& level,
+                                                             const float* u_m, const float* v_m,
+                                                             const int32_t* needed, float* out) {
+  alignas(64) int32_t i00[kLanes], i01[kLanes], i10[kLanes], i11[kLanes];
+  alignas(64) float fx[kLanes], fy[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    const float x = u_m[i] * level.per_m[i] - 0.5f, y = v_m[i] * level.per_m[i] - 0.5f;
+    int32_t xi = int32_t(x), yi = int32_t(y);
+    xi -= int32_t(x < float(xi));
+    yi -= int32_t(y < float(yi));
+    fx[i] = x - float(xi);
+    fy[i] = y - float(yi);
+    const int32_t mask = level.mask[i];
+    const int32_t x0 = xi & mask, x1 = (xi + 1) & mask;
+    const int32_t row0 = (yi & mask) * level.size[i], row1 = ((yi + 1) & mask) * level.size[i];
+    i00[i] = row0 + x0, i01[i] = row0 + x1, i10[i] = row1 + x0, i11[i] = row1 + x1;
+  }
+  // Loaded as integers and converted over the lanes (exact either way).
+  alignas(64) int32_t t00[kLanes], t01[kLanes], t10[kLanes], t11[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    if (!needed[i]) {
+      t00[i] = t01[i] = t10[i] = t11[i] = 0;
+      continue;
+    }
+    const uint16_t* texels = level.texels[i];
+    t00[i] = texels[i00[i]], t01[i] = texels[i01[i]];
+    t10[i] = texels[i10[i]], t11[i] = texels[i11[i]];
+  }
+  for (int i = 0; i < kLanes; ++i) {
+    const float f00 = float(t00[i]), f01 = float(t01[i]), f10 = float(t10[i]), f11 = float(t11[i]);
+    const float a = f00 + (f01 - f00) * fx[i];
+    const float b = f10 + (f11 - f10) * fx[i];
+    out[i] = (a + (b - a) * fy[i]) * kToUnit;
+  }
 }
 
 uint16_t Quantise(float albedo) {
@@ -107,6 +158,102 @@ float MipTexture::Sample(float u_m, float v_m, float footprint_m) const {
   const float fine = Bilinear(levels_[l], u_m, v_m);
   const float coarse = Bilinear(levels_[l + 1], u_m, v_m);
   return fine + (coarse - fine) * t;
+}
+
+void MipTexture::LaneLevel(int level, LaneLevels& lanes, int i) const {
+  const Level& l = levels_[level];
+  lanes.per_m[i] = l.per_m, lanes.mask[i] = l.mask, lanes.size[i] = l.size;
+  lanes.texels[i] = texels_.data() + l.offset;
+}
+
+void MipTexture::BroadcastLevel(int level, LaneLevels& lanes) const {
+  const Level& l = levels_[level];
+  std::fill(lanes.per_m, lanes.per_m + kLanes, l.per_m);
+  std::fill(lanes.mask, lanes.mask + kLanes, l.mask);
+  std::fill(lanes.size, lanes.size + kLanes, l.size);
+  std::fill(lanes.texels, lanes.texels + kLanes, texels_.data() + l.offset);
+}
+
+// Sample's branches as selects over the lanes: each lane reads level `first`; lanes in the
+// middle of an octave also read `first + 1` and blend; the 1x1 level is the constant top_.
+[[gnu::target_clones("avx2", "default")]] void MipTexture::SampleLanes(
+    const MipTexture* const* textures, const float* u_m, const float* v_m, const float* footprint_m,
+    float* albedo) {
+  alignas(64) float lod[kLanes], base_per_m[kLanes], max_lod[kLanes], blend_t[kLanes];
+  alignas(64) int32_t first[kLanes], second[kLanes], top[kLanes], blend[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    base_per_m[i] = textures[i]->base_per_m_, max_lod[i] = textures[i]->max_lod_;
+  }
+  for (int i = 0; i < kLanes; ++i) lod[i] = FastLog2(footprint_m[i] * base_per_m[i]);
+  // Two loops: the vectoriser does not take them as one.
+  alignas(64) float fraction[kLanes];
+  alignas(64) int32_t level[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    const bool base = !(lod[i] > 0.0f);  // also NaN footprints
+    const bool at_top = !base & (lod[i] >= max_lod[i]);
+    top[i] = at_top;
+    const float in_range = (base | at_top) ? 0.0f : lod[i];
+    level[i] = int32_t(in_range);
+    fraction[i] = in_range - float(level[i]);
+  }
+  for (int i = 0; i < kLanes; ++i) {
+    // std::clamp's selects, in the form the vectoriser takes.
+    const float t = std::min(std::max(fraction[i] * 2.0f - 0.5f, 0.0f), 1.0f);
+    blend[i] = (t > 0.0f) & (t < 1.0f);
+    blend_t[i] = t;
+    first[i] = level[i] + int32_t(t == 1.0f);
+    second[i] = level[i] + int32_t(t > 0.0f);
+  }
+  int blends = 0;
+  bool one_level = true;  // a block mostly reads one texture at one or two levels
+  for (int i = 0; i < kLanes; ++i) {
+    blends += blend[i];
+    one_level &= (textures[i] == textures[0]) & (first[i] == first[0]) & (second[i] == second[0]);
+  }
+  LaneLevels fine, coarse;
+  if (one_level) {
+    textures[0]->BroadcastLevel(first[0], fine);
+    textures[0]->BroadcastLevel(second[0], coarse);
+  } else {
+    for (int i = 0; i < kLanes; ++i) {
+      textures[i]->LaneLevel(first[i], fine, i);
+      textures[i]->LaneLevel(second[i], coarse, i);
+    }
+  }
+  alignas(64) float a[kLanes], b[kLanes], top_value[kLanes];
+  static constexpr int32_t kAll[kLanes] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  BilinearLanes(fine, u_m, v_m, kAll, a);
+  if (blends > 0) {
+    BilinearLanes(coarse, u_m, v_m, blend, b);
+  } else {
+    std::copy(a, a + kLanes, b);
+  }
+  for (int i = 0; i < kLanes; ++i) top_value[i] = textures[i]->top_;
+  for (int i = 0; i < kLanes; ++i) {
+    const float blended = a[i] + (b[i] - a[i]) * blend_t[i];
+    albedo[i] = top[i] ? top_value[i] : blend[i] ? blended : a[i];
+  }
+}
+
+void MipTexture::SampleBatch(int n, const float* u_m, const float* v_m, const float* footprint_m,
+                             float* albedo) const {
+  alignas(64) float u[kLanes], v[kLanes], footprint[kLanes], out[kLanes];
+  const MipTexture* same[kLanes];
+  std::fill(same, same + kLanes, this);
+  for (int start = 0; start < n; start += kLanes) {
+    const int lanes = std::min(kLanes, n - start);
+    if (lanes == kLanes) {
+      SampleLanes(same, u_m + start, v_m + start, footprint_m + start, albedo + start);
+      continue;
+    }
+    // A partial block: the spare lanes repeat the first point.
+    for (int i = 0; i < kLanes; ++i) {
+      const int k = start + (i < lanes ? i : 0);
+      u[i] = u_m[k], v[i] = v_m[k], footprint[i] = footprint_m[k];
+    }
+    SampleLanes(same, u, v, footprint, out);
+    std::copy(out, out + lanes, albedo + start);
+  }
 }
 
 }  // namespace sim::texture_internal

@@ -10,6 +10,8 @@
 
 namespace sim::texture_internal {
 
+struct LaneLevels;
+
 class MipTexture final : public Texture {
  public:
   // `base`: size * size albedo texels, row-major (rows along v), covering a square of side
@@ -19,6 +21,16 @@ class MipTexture final : public Texture {
   // Trilinear: bilinear on the two levels whose texel sizes bracket the footprint, blended by
   // log2(footprint / texel); footprints below one base texel use the base level (magnified).
   float Sample(float u_m, float v_m, float footprint_m) const override;
+  // The same values as Sample, with the level choice and the filter arithmetic done over
+  // blocks of lanes (vectorised; AVX2 where the CPU has it) and only the texel loads per lane.
+  void SampleBatch(int n, const float* u_m, const float* v_m, const float* footprint_m,
+                   float* albedo) const override;
+  // Sample at kLanes points, each of its own texture: albedo[i] equals
+  // textures[i]->Sample(u_m[i], v_m[i], footprint_m[i]) bit for bit (the renderer's 16-ray
+  // packets, whose rays hit different surfaces).
+  static constexpr int kLanes = 16;
+  static void SampleLanes(const MipTexture* const* textures, const float* u_m, const float* v_m,
+                          const float* footprint_m, float* albedo);
   float MeanAlbedo() const override { return mean_; }
 
   int levels() const { return num_levels_; }
@@ -36,6 +48,9 @@ class MipTexture final : public Texture {
     float per_m = 1;      // texels per metre
   };
   float Bilinear(const Level& level, float u_m, float v_m) const;
+  // SampleLanes' level of lane i, or of every lane.
+  void LaneLevel(int level, LaneLevels& lanes, int i) const;
+  void BroadcastLevel(int level, LaneLevels& lanes) const;
 
   // 16 bits keep the faint variation of weakly textured kinds free of banding at half the
   // memory (and cache traffic) of floats.

@@ -18,6 +18,12 @@ class Texture {
   // Albedo in [0, 1] at surface coordinates (u, v) [m], averaged over a footprint of about
   // `footprint_m` (the size of the ray's pixel sample on the surface) [m]. Thread-safe.
   virtual float Sample(float u_m, float v_m, float footprint_m) const = 0;
+  // Sample at n points: albedo[i] equals Sample(u_m[i], v_m[i], footprint_m[i]) bit for bit.
+  // The renderer shades a ray packet at once; this default loops over Sample.
+  virtual void SampleBatch(int n, const float* u_m, const float* v_m, const float* footprint_m,
+                           float* albedo) const {
+    for (int i = 0; i < n; ++i) albedo[i] = Sample(u_m[i], v_m[i], footprint_m[i]);
+  }
   // Mean albedo of the whole tile.
   virtual float MeanAlbedo() const = 0;
 };

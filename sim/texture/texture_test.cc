@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -118,6 +119,32 @@ TEST_P(EveryKind, LargeFootprintsAreBandLimited) {
   }
   EXPECT_LE(spreads.back(), 0.3 * spreads.front() + 1e-3) << GetParam();
   EXPECT_NEAR(texture->Sample(0.3f, 0.7f, 100.0f), texture->MeanAlbedo(), 1e-4);
+}
+
+// The batched lookup the renderer uses gives Sample's values bit for bit: random points and
+// footprints over every level (below the base texel, octave middles and edges, beyond the tile,
+// zero and NaN), in batches that fill and do not fill the 16 lanes.
+TEST_P(EveryKind, BatchedSamplesEqualSingleOnes) {
+  const auto texture = MakeTexture({GetParam(), 5});
+  texture_internal::Rng rng(17);
+  for (int n : {1, 7, 16, 37, 64}) {
+    std::vector<float> u(n), v(n), footprint(n), albedo(n);
+    for (int i = 0; i < n; ++i) {
+      u[i] = float(rng.Uniform(-40, 40));
+      v[i] = float(rng.Uniform(-40, 40));
+      footprint[i] = float(std::exp2(rng.Uniform(-14, 4)));
+    }
+    footprint[0] = 0.0f;
+    if (n > 1) footprint[1] = std::nanf("");
+    if (n > 2) footprint[2] = 1e6f;
+    texture->SampleBatch(n, u.data(), v.data(), footprint.data(), albedo.data());
+    for (int i = 0; i < n; ++i) {
+      const float single = texture->Sample(u[i], v[i], footprint[i]);
+      EXPECT_EQ(std::bit_cast<uint32_t>(albedo[i]), std::bit_cast<uint32_t>(single))
+          << GetParam() << " lane " << i << " of " << n << ": " << albedo[i] << " vs " << single
+          << " at footprint " << footprint[i];
+    }
+  }
 }
 
 // Sample(u) == Sample(u + period), and the base level has no seam: the jump between the last
