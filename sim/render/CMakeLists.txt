@@ -10,5 +10,5 @@ mmvo_test(shading_test SOURCES shading_test.cc DEPS sim_source sim_testing)
 # sides of a select and -fno-math-errno lets sqrt be one instruction (no floating-point traps
 # are enabled and errno is never read, so no result changes); contraction stays off so every
 # lane computes the one-hit code's bits on any CPU.
-set_source_files_properties(lighting.cc sensor.cc shading.cc
+set_source_files_properties(lighting.cc sensor.cc shading.cc stereo_renderer.cc
   PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")

@@ -90,15 +90,16 @@ namespace sim {
   for (int i = 0; i < kLanes; ++i) {
     irradiance[i] = ambient_;
     const int cx = int((point[0][i] - x0_) / cell_m_), cy = int((point[1][i] - y0_) / cell_m_);
-    cell[i] = (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) ? -1 : cy * nx_ + cx;
+    const bool inside = (cx >= 0) & (cy >= 0) & (cx < nx_) & (cy < ny_);
+    cell[i] = inside ? cy * nx_ + cx : -1;
   }
   // One pass over the panels per distinct cell (a 4 x 4 pixel block mostly sees one).
   for (int first = 0; first < kLanes; ++first) {
     const int c = cell[first];
     if (c < 0) continue;
-    for (int i = 0; i < kLanes; ++i) lanes[i] = cell[i] == c;
-    for (int i = first; i < kLanes; ++i) {
-      if (cell[i] == c) cell[i] = -1;
+    for (int i = 0; i < kLanes; ++i) {
+      lanes[i] = cell[i] == c;
+      cell[i] = lanes[i] ? -1 : cell[i];
     }
     for (uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
       AddPanel(lights_[cell_lights_[k]], reach2_, inv_reach2_, point[0], point[1], point[2],

@@ -101,13 +101,16 @@ uint8_t Sensor::Expose(float radiance, int x, int y, uint64_t noise_key) const {
     x[i] = std::min(bx + (i & 3), camera_.width - 1);
     y[i] = std::min(by + (i >> 2), camera_.height - 1);
   }
+  float column_dx2[4], row_dy2[4];  // the block's 4 columns and 4 rows
+  for (int k = 0; k < 4; ++k) column_dx2[k] = dx2_[x[k]], row_dy2[k] = dy2_[y[4 * k]];
   for (int i = 0; i < kLanes; ++i) {
     lanes.radiance[i] = radiance[i];
-    lanes.dx2[i] = dx2_[x[i]], lanes.dy2[i] = dy2_[y[i]];
+    lanes.dx2[i] = column_dx2[i & 3], lanes.dy2[i] = row_dy2[i >> 2];
   }
   if (camera_.noise) {
     // The hashes over the lanes (AVX2 has no 64-bit multiply, but the emulated one is still
-    // faster than one hash at a time), then the table loads.
+    // faster than one hash at a time), then the table loads lane by lane (AVX2 gathers were
+    // slower on the project's machine).
     alignas(64) uint32_t shot[kLanes], read[kLanes];
     constexpr uint64_t kQuantileMask = (1u << kQuantileBits) - 1;
     const uint64_t width = uint64_t(camera_.width);

@@ -17,85 +17,52 @@ static_assert(kLanes == LightGrid::kBatchLanes);
 // lighting need.
 struct Lanes {
   alignas(64) float point[3][kLanes];  // world hit point [m]
-  alignas(64) float local[3][kLanes];  // the same point in its surface's object frame [m]
   alignas(64) float dir[3][kLanes];    // ray direction (z = 1 in the camera)
   alignas(64) float t[kLanes];         // hit distance along dir (the z-depth) [m]
   alignas(64) float footprint_pixels[kLanes];
-  alignas(64) float origin[3][kLanes], u_axis[3][kLanes], v_axis[3][kLanes];  // the face's
   alignas(64) float normal[3][kLanes];  // world normal, turned to the ray's side below
   alignas(64) float u[kLanes], v[kLanes], footprint[kLanes];  // texture lookup [m]
   uint32_t material[kLanes];
 };
-
-// Lane i's face, material and frames, its world point already set (Shade's scalar part:
-// movers are transformed into their object frame for the texture, at the nearest shutter
-// step).
-void ResolveLane(const ShadeContext& ctx, unsigned instance, unsigned prim, float time,
-                 Lanes& lanes, int i) {
-  const Face* face;
-  Vec3f local(lanes.point[0][i], lanes.point[1][i], lanes.point[2][i]);
-  Vec3f normal;
-  if (instance == EmbreeScene::kStaticInstance) {
-    face = &ctx.world->static_mesh.faces[prim];
-    normal = face->normal;
-  } else {
-    const int k = int(instance) - 1;
-    face = &ctx.world->mover_meshes[k].faces[prim];
-    int step = 0;
-    float alpha = 0;
-    if (ctx.steps == 3) ShutterSegment(time, step, alpha);
-    // Nearest shutter step for the texture frame: the blur between steps is sub-millimetre.
-    const int s = ctx.steps == 3 ? step + (alpha > 0.5f ? 1 : 0) : 0;
-    const Mat34f& m = ctx.object_from_world[s * ctx.movers + k];
-    local = m.leftCols<3>() * local + m.col(3);
-    normal = ctx.world_from_object_rot[s * ctx.movers + k] * face->normal;
-  }
-  for (int a = 0; a < 3; ++a) {
-    lanes.local[a][i] = local[a];
-    lanes.origin[a][i] = face->origin[a];
-    lanes.u_axis[a][i] = face->u_axis[a], lanes.v_axis[a][i] = face->v_axis[a];
-    lanes.normal[a][i] = normal[a];
-  }
-  lanes.material[i] = face->material;
-}
 
 // Eigen's order for a 3-vector dot product: x + (y + z).
 inline float Dot3(float ax, float ay, float az, float bx, float by, float bz) {
   return ax * bx + (ay * by + az * bz);
 }
 
-// Texture coordinates and filter width, and the normal turned towards the viewer.
-[[gnu::target_clones("avx2", "default")]] void SurfaceGeometry(Lanes& l, float pixel_footprint) {
-  for (int i = 0; i < kLanes; ++i) {
-    const float dx = l.local[0][i] - l.origin[0][i], dy = l.local[1][i] - l.origin[1][i],
-                dz = l.local[2][i] - l.origin[2][i];
-    l.u[i] = Dot3(dx, dy, dz, l.u_axis[0][i], l.u_axis[1][i], l.u_axis[2][i]);
-    l.v[i] = Dot3(dx, dy, dz, l.v_axis[0][i], l.v_axis[1][i], l.v_axis[2][i]);
-    const float rx = l.dir[0][i], ry = l.dir[1][i], rz = l.dir[2][i];
-    const float dir_norm2 = Dot3(rx, ry, rz, rx, ry, rz);
-    const float facing = Dot3(l.normal[0][i], l.normal[1][i], l.normal[2][i], rx, ry, rz);
-    const bool back = facing > 0;  // shade the side the ray sees
-    l.normal[0][i] = back ? -l.normal[0][i] : l.normal[0][i];
-    l.normal[1][i] = back ? -l.normal[1][i] : l.normal[1][i];
-    l.normal[2][i] = back ? -l.normal[2][i] : l.normal[2][i];
-    // |cos| of the viewing angle, floored so grazing hits do not blur without bound.
-    const float cos_view = std::max(std::abs(facing) / std::sqrt(dir_norm2), 0.05f);
-    l.footprint[i] =
-        l.t[i] * std::sqrt(dir_norm2 / cos_view) * pixel_footprint * l.footprint_pixels[i];
-  }
+// One planar surface as the lanes on it see it: its face (texture frame in its object's
+// frame), its world normal, and for a mover the object-from-world transform at the lanes'
+// shutter step (null for the static world).
+struct SurfaceFrame {
+  const Face* face;
+  Vec3f world_normal;
+  const Mat34f* object_from_world;
+};
+
+// Eigen's order for m.leftCols<3>() * p + m.col(3), row r.
+inline float TransformRow(const Mat34f& m, int r, float x, float y, float z) {
+  return (m(r, 0) * x + (m(r, 1) * y + m(r, 2) * z)) + m(r, 3);
 }
 
-// SurfaceGeometry for the lanes of `lanes_on_face` on one face of the static world (local =
-// world point); the other lanes keep what they hold.
-[[gnu::target_clones("avx2", "default")]] void FaceGeometry(Lanes& l, const Face& face,
-                                                            const int32_t* lanes_on_face,
-                                                            float pixel_footprint) {
+// Texture coordinates and filter width, and the normal turned towards the viewer, for the
+// lanes of `lanes_on_face`, all on one surface; the other lanes keep what they hold.
+template <bool kMover>
+[[gnu::always_inline]] inline void SurfaceLanes(Lanes& l, const SurfaceFrame& surface,
+                                                const int32_t* lanes_on_face,
+                                                float pixel_footprint) {
+  const Face& face = *surface.face;
+  const Mat34f& m = kMover ? *surface.object_from_world : Mat34f::Zero();
   const float ox = face.origin.x(), oy = face.origin.y(), oz = face.origin.z();
   const float ux = face.u_axis.x(), uy = face.u_axis.y(), uz = face.u_axis.z();
   const float vx = face.v_axis.x(), vy = face.v_axis.y(), vz = face.v_axis.z();
-  const float nx = face.normal.x(), ny = face.normal.y(), nz = face.normal.z();
+  const float nx = surface.world_normal.x(), ny = surface.world_normal.y(),
+              nz = surface.world_normal.z();
   for (int i = 0; i < kLanes; ++i) {
-    const float dx = l.point[0][i] - ox, dy = l.point[1][i] - oy, dz = l.point[2][i] - oz;
+    const float px = l.point[0][i], py = l.point[1][i], pz = l.point[2][i];
+    const float lx = kMover ? TransformRow(m, 0, px, py, pz) : px;
+    const float ly = kMover ? TransformRow(m, 1, px, py, pz) : py;
+    const float lz = kMover ? TransformRow(m, 2, px, py, pz) : pz;
+    const float dx = lx - ox, dy = ly - oy, dz = lz - oz;
     const float u = Dot3(dx, dy, dz, ux, uy, uz);
     const float v = Dot3(dx, dy, dz, vx, vy, vz);
     const float rx = l.dir[0][i], ry = l.dir[1][i], rz = l.dir[2][i];
@@ -115,11 +82,20 @@ inline float Dot3(float ax, float ay, float az, float bx, float by, float bz) {
   }
 }
 
+[[gnu::target_clones("avx2", "default")]] void FaceGeometry(Lanes& l, const SurfaceFrame& surface,
+                                                            const int32_t* lanes_on_face,
+                                                            float pixel_footprint) {
+  if (surface.object_from_world) {
+    SurfaceLanes<true>(l, surface, lanes_on_face, pixel_footprint);
+  } else {
+    SurfaceLanes<false>(l, surface, lanes_on_face, pixel_footprint);
+  }
+}
+
 // Shades lanes [0, count) (count <= kLanes; all kLanes lanes hold a hit, the spare ones
 // repeating a real one).
-// geometry_done: the lanes' texture coordinates and normals are already set.
-void ShadeLanes(const ShadeContext& ctx, Lanes& lanes, int count, bool geometry_done,
-                float* radiance) {
+// The lanes' texture coordinates and normals are set (SurfacesOfLanes).
+void ShadeLanes(const ShadeContext& ctx, Lanes& lanes, int count, float* radiance) {
   const MipTexture* textures[kLanes];
   const MipTexture* any_texture = nullptr;
   for (int i = 0; i < kLanes; ++i) {
@@ -131,7 +107,6 @@ void ShadeLanes(const ShadeContext& ctx, Lanes& lanes, int count, bool geometry_
     for (int i = 0; i < count; ++i) radiance[i] = materials[lanes.material[i]].emission;
     return;
   }
-  if (!geometry_done) SurfaceGeometry(lanes, ctx.pixel_footprint);
   // Lanes without a mip texture read any other one and are replaced below.
   bool all_mip = true;
   for (int i = 0; i < kLanes; ++i) {
@@ -160,16 +135,68 @@ void ShadeLanes(const ShadeContext& ctx, Lanes& lanes, int count, bool geometry_
   }
 }
 
+// Shade's nearest shutter step for a mover's texture frame (the blur between steps is
+// sub-millimetre).
+inline int TextureStep(const ShadeContext& ctx, float time) {
+  if (ctx.steps != 3) return 0;
+  int step = 0;
+  float alpha = 0;
+  ShutterSegment(time, step, alpha);
+  return step + (alpha > 0.5f ? 1 : 0);
+}
+
+// The texture coordinates, filter widths and normals of lanes whose points, directions, t and
+// footprints are set: one pass over the lanes per surface (a planar quad of the static world
+// or of a mover at one shutter step), usually one to three per packet.
+[[gnu::target_clones("avx2", "default")]] void SurfacesOfLanes(const ShadeContext& ctx,
+                                                               const unsigned* instance,
+                                                               const unsigned* prim,
+                                                               const float* time, Lanes& lanes) {
+  uint64_t key[kLanes];  // the surface: instance, quad and texture step
+  for (int i = 0; i < kLanes; ++i) {
+    const bool mover = instance[i] != EmbreeScene::kStaticInstance;
+    key[i] = uint64_t(instance[i]) << 40 | uint64_t(mover ? TextureStep(ctx, time[i]) : 0) << 32 |
+             (prim[i] >> 1);
+  }
+  alignas(64) int32_t done[kLanes] = {}, on_face[kLanes];
+  for (int j = 0; j < kLanes; ++j) {
+    if (done[j]) continue;
+    SurfaceFrame surface;
+    if (instance[j] == EmbreeScene::kStaticInstance) {
+      surface.face = &ctx.world->static_mesh.faces[prim[j]];
+      surface.world_normal = surface.face->normal;
+      surface.object_from_world = nullptr;
+    } else {
+      const int k = int(instance[j]) - 1;
+      const int s = TextureStep(ctx, time[j]);
+      surface.face = &ctx.world->mover_meshes[k].faces[prim[j]];
+      surface.world_normal = ctx.world_from_object_rot[s * ctx.movers + k] * surface.face->normal;
+      surface.object_from_world = &ctx.object_from_world[s * ctx.movers + k];
+    }
+    const uint64_t key_j = key[j];
+    const uint32_t material = surface.face->material;
+    for (int i = 0; i < kLanes; ++i) {
+      on_face[i] = (done[i] == 0) & (key[i] == key_j);
+      done[i] |= on_face[i];
+      lanes.material[i] = on_face[i] ? material : lanes.material[i];
+    }
+    FaceGeometry(lanes, surface, on_face, ctx.pixel_footprint);
+  }
+}
+
 // Lanes from queued hits (the spare lanes repeat lane 0).
 void FillFromHits(const ShadeContext& ctx, const SurfaceHit* hits, const float* footprints,
                   int count, Lanes& lanes) {
+  unsigned instance[kLanes], prim[kLanes];
+  float time[kLanes];
   for (int i = 0; i < kLanes; ++i) {
     const SurfaceHit& hit = hits[i < count ? i : 0];
     for (int a = 0; a < 3; ++a) lanes.point[a][i] = hit.point[a], lanes.dir[a][i] = hit.dir[a];
     lanes.t[i] = hit.t;
     lanes.footprint_pixels[i] = footprints[i < count ? i : 0];
-    ResolveLane(ctx, hit.instance, hit.prim, hit.time, lanes, i);
+    instance[i] = hit.instance, prim[i] = hit.prim, time[i] = hit.time;
   }
+  SurfacesOfLanes(ctx, instance, prim, time, lanes);
 }
 
 // The hit points of a packet whose 16 lanes all hit (GetHit's arithmetic), vectorised.
@@ -203,7 +230,7 @@ bool OneStaticSurface(const RTCRayHit16& rh, const int* valid) {
 void ShadeOneFace(const ShadeContext& ctx, const Face& face, const MipTexture& texture,
                   Lanes& lanes, float* radiance) {
   static constexpr int32_t kAll[kLanes] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
-  FaceGeometry(lanes, face, kAll, ctx.pixel_footprint);
+  FaceGeometry(lanes, SurfaceFrame{&face, face.normal, nullptr}, kAll, ctx.pixel_footprint);
   alignas(64) float albedo[kLanes], irradiance[kLanes];
   texture.SampleBatch(kLanes, lanes.u, lanes.v, lanes.footprint, albedo);
   const float* const point[3] = {lanes.point[0], lanes.point[1], lanes.point[2]};
@@ -248,7 +275,7 @@ void ShadeBatch::Shade(const ShadeContext& ctx, float* radiance) const {
   for (int start = 0; start < size(); start += kLanes) {
     const int count = std::min(kLanes, size() - start);
     FillFromHits(ctx, &hits_[start], &footprints_[start], count, lanes);
-    ShadeLanes(ctx, lanes, count, false, radiance + start);
+    ShadeLanes(ctx, lanes, count, radiance + start);
   }
 }
 
@@ -264,47 +291,33 @@ void ShadeBatch::Shade(const ShadeContext& ctx, float* radiance) const {
       return;
     }
   }
-  bool hit[kLanes];
-  int first_hit = -1;
+  alignas(64) int32_t hit[kLanes];
+  int32_t hits = 0;
   for (int i = 0; i < kLanes; ++i) {
-    hit[i] = valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-    if (hit[i] && first_hit < 0) first_hit = i;
+    hit[i] = (valid[i] != 0) & (rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID);
+    hits += hit[i];
   }
   std::fill(radiance, radiance + kLanes, 0.0f);
-  if (first_hit < 0) return;
+  if (hits == 0) return;
   unsigned instance[kLanes], prim[kLanes];
-  bool any_mover = false;
-  for (int i = 0; i < kLanes; ++i) {
-    const int k = hit[i] ? i : first_hit;  // misses repeat a hit and are dropped below
-    for (int a = 0; a < 3; ++a) {
-      lanes.point[a][i] = lanes.point[a][k], lanes.dir[a][i] = lanes.dir[a][k];
-    }
-    lanes.t[i] = lanes.t[k];
-    instance[i] = rh.hit.instID[0][k], prim[i] = rh.hit.primID[k];
-    any_mover |= instance[i] != EmbreeScene::kStaticInstance;
-  }
-  const bool by_face = !any_mover;
-  if (by_face) {
-    // Static surfaces only (edges between walls, floor and props): one pass over the lanes
-    // per surface, usually two or three, instead of one face look-up per lane.
-    bool done[kLanes] = {};
-    alignas(64) int32_t on_face[kLanes];
-    for (int j = 0; j < kLanes; ++j) {
-      if (done[j]) continue;
-      const Face& face = ctx.world->static_mesh.faces[prim[j]];
-      for (int i = 0; i < kLanes; ++i) {
-        on_face[i] = !done[i] && (prim[i] >> 1) == (prim[j] >> 1);
-        if (on_face[i]) done[i] = true, lanes.material[i] = face.material;
-      }
-      FaceGeometry(lanes, face, on_face, ctx.pixel_footprint);
-    }
-  } else {
+  float time[kLanes];
+  std::copy(rh.hit.instID[0], rh.hit.instID[0] + kLanes, instance);
+  std::copy(rh.hit.primID, rh.hit.primID + kLanes, prim);
+  std::copy(rh.ray.time, rh.ray.time + kLanes, time);
+  if (hits < kLanes) {
+    const int k = int(std::find(hit, hit + kLanes, 1) - hit);
     for (int i = 0; i < kLanes; ++i) {
-      ResolveLane(ctx, instance[i], prim[i], rh.ray.time[hit[i] ? i : first_hit], lanes, i);
+      if (hit[i]) continue;  // a miss repeats a hit and is dropped below
+      for (int a = 0; a < 3; ++a) {
+        lanes.point[a][i] = lanes.point[a][k], lanes.dir[a][i] = lanes.dir[a][k];
+      }
+      lanes.t[i] = lanes.t[k];
+      instance[i] = instance[k], prim[i] = prim[k], time[i] = time[k];
     }
   }
+  SurfacesOfLanes(ctx, instance, prim, time, lanes);
   alignas(64) float shaded[kLanes];
-  ShadeLanes(ctx, lanes, kLanes, by_face, shaded);
+  ShadeLanes(ctx, lanes, kLanes, shaded);
   for (int i = 0; i < kLanes; ++i) radiance[i] = hit[i] ? shaded[i] : 0.0f;
 }
 

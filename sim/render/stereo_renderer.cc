@@ -176,20 +176,34 @@ struct Tiling {
   }
 };
 
+// A 4x4 block's values (row-major) into an image, clipped at its right and bottom edges.
+template <typename T>
+void StoreBlock(const T* values, int bx, int by, mmvo::Image<T>& image) {
+  const int columns = std::min(4, image.width - bx), rows = std::min(4, image.height - by);
+  for (int r = 0; r < rows; ++r) {
+    T* row = &image.at(bx, by + r);
+    for (int c = 0; c < columns; ++c) row[c] = values[4 * r + c];  // no memmove call for 4
+  }
+}
+
 }  // namespace
 
-void StereoRenderer::StoreTruth(const RTCRayHit16& rh, const int* valid, int bx, int by,
-                                StereoFrame& truth) const {
+[[gnu::target_clones("avx2", "default")]] void StereoRenderer::StoreTruth(
+    const RTCRayHit16& rh, int bx, int by, StereoFrame& truth) const {
+  alignas(64) uint16_t depth[16], instance[16];
   for (int i = 0; i < 16; ++i) {
-    if (!valid[i]) continue;
-    const int x = bx + (i & 3), y = by + (i >> 2);
     const bool hit = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     const float depth_mm = hit ? rh.ray.tfar[i] * 1000.0f + 0.5f : 0.0f;
-    truth.depth_mm.at(x, y) = uint16_t(depth_mm < kMaxDepth_mm ? int(depth_mm) : 0);
-    const unsigned inst = rh.hit.instID[0][i];
-    truth.instance.at(x, y) =
-        uint16_t(hit && inst != EmbreeScene::kStaticInstance ? mover_ids_[inst - 1] : 0);
+    depth[i] = uint16_t(depth_mm < kMaxDepth_mm ? int(depth_mm) : 0);
   }
+  for (int i = 0; i < 16; ++i) {
+    const unsigned inst = rh.hit.instID[0][i];
+    const bool mover =
+        rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID && inst != EmbreeScene::kStaticInstance;
+    instance[i] = uint16_t(mover ? mover_ids_[inst - 1] : 0);
+  }
+  StoreBlock(depth, bx, by, truth.depth_mm);
+  StoreBlock(instance, bx, by, truth.instance);
 }
 
 void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFrame* truth) {
@@ -220,7 +234,7 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
         packets.Make(bx, by, shared_truth ? -1 : s, rh, valid);
         Intersect(scene, valid, rh);
         for (int i = 0; i < 16; ++i) rays += valid[i] ? 1 : 0;
-        if (truth && shared_truth) StoreTruth(rh, valid, bx, by, *truth);
+        if (truth && shared_truth) StoreTruth(rh, bx, by, *truth);
         if (samples == 1) {
           ShadePacket(ctx, rh, valid, radiance);
         } else {
@@ -236,7 +250,7 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
         packets.Make(bx, by, -1, rh, valid);
         Intersect(scene, valid, rh);
         for (int i = 0; i < 16; ++i) rays += valid[i] ? 1 : 0;
-        StoreTruth(rh, valid, bx, by, *truth);
+        StoreTruth(rh, bx, by, *truth);
       }
       ExposeBlock(radiance, bx, by, noise_key, image);
     });
@@ -248,9 +262,7 @@ void StereoRenderer::ExposeBlock(const float* radiance, int bx, int by, uint64_t
                                  mmvo::Image8& image) const {
   alignas(64) uint8_t value[16];
   sensor_->ExposeBlock(radiance, bx, by, noise_key, value);
-  const int columns = std::min(4, camera_.width - bx), rows = std::min(4, camera_.height - by);
-  for (int r = 0; r < rows; ++r)
-    std::copy(value + 4 * r, value + 4 * r + columns, &image.at(bx, by + r));
+  StoreBlock(value, bx, by, image);
 }
 
 uint64_t StereoRenderer::CastRawStereo(const FrameState& state) {

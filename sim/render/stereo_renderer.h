@@ -53,8 +53,8 @@ class StereoRenderer {
   void RenderView(const View& view, mmvo::Image8& image, StereoFrame* truth);
   void PrepareMovers(const FrameState& state);
   uint64_t CastRaw(const Pose3& world_from_cam);
-  void StoreTruth(const RTCRayHit16& rh, const int* valid, int bx, int by,
-                  StereoFrame& truth) const;
+  // Depth and instance of a packet's pixel-centre rays (the lanes inside the image).
+  void StoreTruth(const RTCRayHit16& rh, int bx, int by, StereoFrame& truth) const;
   // The sensor's 8-bit values of a 4x4 block's radiance, stored inside the image.
   void ExposeBlock(const float* radiance, int bx, int by, uint64_t noise_key,
                    mmvo::Image8& image) const;

@@ -52,9 +52,9 @@ std::vector<float> Reduce(const std::vector<float>& fine, int fine_size) {
 constexpr int kLanes = MipTexture::kLanes;
 
 // kLanes bilinear lookups, each at its own level, with MipTexture::Bilinear's arithmetic: the
-// addresses and weights over all lanes, the 16-bit loads lane by lane (there is no gather for
-// them), then the weights. int32 floors equal Bilinear's int64 ones for |x| < 2^31 texels.
-// Lanes whose `needed` is 0 load nothing (and get 0).
+// addresses and weights over all lanes, the 16-bit loads lane by lane, then the weights. int32
+// floors equal Bilinear's int64 ones for |x| < 2^31 texels. Lanes whose `needed` is 0 load nothing
+// (and get 0).
 [[gnu::target_clones("avx2", "default")]] void BilinearLanes(const LaneLevels& level,
                                                              const float* u_m, const float* v_m,
                                                              const int32_t* needed, float* out) {
@@ -72,7 +72,8 @@ constexpr int kLanes = MipTexture::kLanes;
     const int32_t row0 = (yi & mask) * level.size[i], row1 = ((yi + 1) & mask) * level.size[i];
     i00[i] = row0 + x0, i01[i] = row0 + x1, i10[i] = row1 + x0, i11[i] = row1 + x1;
   }
-  // Loaded as integers and converted over the lanes (exact either way).
+  // Loaded as integers and converted over the lanes (exact either way). AVX2 gathers of the
+  // texels were slower than these loads on the project's machine (AMD EPYC).
   alignas(64) int32_t t00[kLanes], t01[kLanes], t10[kLanes], t11[kLanes];
   for (int i = 0; i < kLanes; ++i) {
     if (!needed[i]) {
@@ -174,24 +175,29 @@ void MipTexture::BroadcastLevel(int level, LaneLevels& lanes) const {
   std::fill(lanes.texels, lanes.texels + kLanes, texels_.data() + l.offset);
 }
 
-// Sample's branches as selects over the lanes: each lane reads level `first`; lanes in the
-// middle of an octave also read `first + 1` and blend; the 1x1 level is the constant top_.
-[[gnu::target_clones("avx2", "default")]] void MipTexture::SampleLanes(
-    const MipTexture* const* textures, const float* u_m, const float* v_m, const float* footprint_m,
-    float* albedo) {
-  alignas(64) float lod[kLanes], base_per_m[kLanes], max_lod[kLanes], blend_t[kLanes];
+// Sample's level choice as selects over the lanes: each lane reads level `first`; lanes in the
+// middle of an octave also read `second` (first + 1) and blend by blend_t; lanes at the 1x1
+// level take the constant top.
+struct LaneChoice {
+  alignas(64) float blend_t[kLanes];
   alignas(64) int32_t first[kLanes], second[kLanes], top[kLanes], blend[kLanes];
-  for (int i = 0; i < kLanes; ++i) {
-    base_per_m[i] = textures[i]->base_per_m_, max_lod[i] = textures[i]->max_lod_;
-  }
-  for (int i = 0; i < kLanes; ++i) lod[i] = FastLog2(footprint_m[i] * base_per_m[i]);
+  int32_t blends = 0;       // non-zero when a lane blends
+  int32_t other_level = 0;  // non-zero when the lanes read more than one level pair
+};
+
+inline float LaneValue(float x, int) { return x; }
+inline float LaneValue(const float* x, int i) { return x[i]; }
+
+// MaxLod: float (one texture) or const float* (a texture per lane).
+template <typename MaxLod>
+[[gnu::always_inline]] inline void ChooseLevels(const float* lod, MaxLod max_lod, LaneChoice& c) {
   // Two loops: the vectoriser does not take them as one.
   alignas(64) float fraction[kLanes];
   alignas(64) int32_t level[kLanes];
   for (int i = 0; i < kLanes; ++i) {
     const bool base = !(lod[i] > 0.0f);  // also NaN footprints
-    const bool at_top = !base & (lod[i] >= max_lod[i]);
-    top[i] = at_top;
+    const bool at_top = !base & (lod[i] >= LaneValue(max_lod, i));
+    c.top[i] = at_top;
     const float in_range = (base | at_top) ? 0.0f : lod[i];
     level[i] = int32_t(in_range);
     fraction[i] = in_range - float(level[i]);
@@ -199,51 +205,90 @@ void MipTexture::BroadcastLevel(int level, LaneLevels& lanes) const {
   for (int i = 0; i < kLanes; ++i) {
     // std::clamp's selects, in the form the vectoriser takes.
     const float t = std::min(std::max(fraction[i] * 2.0f - 0.5f, 0.0f), 1.0f);
-    blend[i] = (t > 0.0f) & (t < 1.0f);
-    blend_t[i] = t;
-    first[i] = level[i] + int32_t(t == 1.0f);
-    second[i] = level[i] + int32_t(t > 0.0f);
+    c.blend[i] = (t > 0.0f) & (t < 1.0f);
+    c.blend_t[i] = t;
+    c.first[i] = level[i] + int32_t(t == 1.0f);
+    c.second[i] = level[i] + int32_t(t > 0.0f);
+    c.blends |= c.blend[i];
   }
-  int blends = 0;
-  bool one_level = true;  // a block mostly reads one texture at one or two levels
   for (int i = 0; i < kLanes; ++i) {
-    blends += blend[i];
-    one_level &= (textures[i] == textures[0]) & (first[i] == first[0]) & (second[i] == second[0]);
+    c.other_level |= (c.first[i] ^ c.first[0]) | (c.second[i] ^ c.second[0]);
   }
-  LaneLevels fine, coarse;
-  if (one_level) {
-    textures[0]->BroadcastLevel(first[0], fine);
-    textures[0]->BroadcastLevel(second[0], coarse);
-  } else {
-    for (int i = 0; i < kLanes; ++i) {
-      textures[i]->LaneLevel(first[i], fine, i);
-      textures[i]->LaneLevel(second[i], coarse, i);
-    }
-  }
-  alignas(64) float a[kLanes], b[kLanes], top_value[kLanes];
+}
+
+// The lookups at the chosen levels and the blend. Top: as MaxLod.
+template <typename Top>
+[[gnu::always_inline]] inline void FilterLanes(const LaneChoice& c, const LaneLevels& fine,
+                                               const LaneLevels& coarse, const float* u_m,
+                                               const float* v_m, Top top, float* albedo) {
   static constexpr int32_t kAll[kLanes] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  alignas(64) float a[kLanes], b[kLanes];
   BilinearLanes(fine, u_m, v_m, kAll, a);
-  if (blends > 0) {
-    BilinearLanes(coarse, u_m, v_m, blend, b);
+  if (c.blends) {
+    BilinearLanes(coarse, u_m, v_m, c.blend, b);
   } else {
     std::copy(a, a + kLanes, b);
   }
-  for (int i = 0; i < kLanes; ++i) top_value[i] = textures[i]->top_;
   for (int i = 0; i < kLanes; ++i) {
-    const float blended = a[i] + (b[i] - a[i]) * blend_t[i];
-    albedo[i] = top[i] ? top_value[i] : blend[i] ? blended : a[i];
+    const float blended = a[i] + (b[i] - a[i]) * c.blend_t[i];
+    albedo[i] = c.top[i] ? LaneValue(top, i) : c.blend[i] ? blended : a[i];
   }
+}
+
+[[gnu::target_clones("avx2", "default")]] void MipTexture::SampleLanes(
+    const MipTexture* const* textures, const float* u_m, const float* v_m, const float* footprint_m,
+    float* albedo) {
+  alignas(64) float lod[kLanes], max_lod[kLanes], top[kLanes];
+  bool one_texture = true;
+  for (int i = 0; i < kLanes; ++i) {
+    lod[i] = footprint_m[i] * textures[i]->base_per_m_;
+    max_lod[i] = textures[i]->max_lod_, top[i] = textures[i]->top_;
+    one_texture &= textures[i] == textures[0];
+  }
+  for (int i = 0; i < kLanes; ++i) lod[i] = FastLog2(lod[i]);
+  LaneChoice choice;
+  ChooseLevels(lod, max_lod, choice);
+  // A block mostly reads one texture at one or two levels.
+  const bool one_level = one_texture && choice.other_level == 0;
+  LaneLevels fine, coarse;
+  if (one_level) {
+    textures[0]->BroadcastLevel(choice.first[0], fine);
+    textures[0]->BroadcastLevel(choice.second[0], coarse);
+  } else {
+    for (int i = 0; i < kLanes; ++i) {
+      textures[i]->LaneLevel(choice.first[i], fine, i);
+      textures[i]->LaneLevel(choice.second[i], coarse, i);
+    }
+  }
+  FilterLanes(choice, fine, coarse, u_m, v_m, top, albedo);
+}
+
+// SampleLanes for lanes of this texture: its constants are scalars.
+[[gnu::target_clones("avx2", "default")]] void MipTexture::SampleOneTexture(
+    const float* u_m, const float* v_m, const float* footprint_m, float* albedo) const {
+  alignas(64) float lod[kLanes];
+  for (int i = 0; i < kLanes; ++i) lod[i] = FastLog2(footprint_m[i] * base_per_m_);
+  LaneChoice choice;
+  ChooseLevels(lod, max_lod_, choice);
+  LaneLevels fine, coarse;
+  if (choice.other_level == 0) {
+    BroadcastLevel(choice.first[0], fine);
+    BroadcastLevel(choice.second[0], coarse);
+  } else {
+    for (int i = 0; i < kLanes; ++i) {
+      LaneLevel(choice.first[i], fine, i), LaneLevel(choice.second[i], coarse, i);
+    }
+  }
+  FilterLanes(choice, fine, coarse, u_m, v_m, top_, albedo);
 }
 
 void MipTexture::SampleBatch(int n, const float* u_m, const float* v_m, const float* footprint_m,
                              float* albedo) const {
   alignas(64) float u[kLanes], v[kLanes], footprint[kLanes], out[kLanes];
-  const MipTexture* same[kLanes];
-  std::fill(same, same + kLanes, this);
   for (int start = 0; start < n; start += kLanes) {
     const int lanes = std::min(kLanes, n - start);
     if (lanes == kLanes) {
-      SampleLanes(same, u_m + start, v_m + start, footprint_m + start, albedo + start);
+      SampleOneTexture(u_m + start, v_m + start, footprint_m + start, albedo + start);
       continue;
     }
     // A partial block: the spare lanes repeat the first point.
@@ -251,7 +296,7 @@ void MipTexture::SampleBatch(int n, const float* u_m, const float* v_m, const fl
       const int k = start + (i < lanes ? i : 0);
       u[i] = u_m[k], v[i] = v_m[k], footprint[i] = footprint_m[k];
     }
-    SampleLanes(same, u, v, footprint, out);
+    SampleOneTexture(u, v, footprint, out);
     std::copy(out, out + lanes, albedo + start);
   }
 }

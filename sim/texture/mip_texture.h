@@ -48,6 +48,8 @@ class MipTexture final : public Texture {
     float per_m = 1;      // texels per metre
   };
   float Bilinear(const Level& level, float u_m, float v_m) const;
+  void SampleOneTexture(const float* u_m, const float* v_m, const float* footprint_m,
+                        float* albedo) const;
   // SampleLanes' level of lane i, or of every lane.
   void LaneLevel(int level, LaneLevels& lanes, int i) const;
   void BroadcastLevel(int level, LaneLevels& lanes) const;

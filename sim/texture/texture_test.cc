@@ -147,6 +147,31 @@ TEST_P(EveryKind, BatchedSamplesEqualSingleOnes) {
   }
 }
 
+// Lanes of different textures (a packet across surfaces) give Sample's values bit for bit too,
+// whether the lanes share a level or not.
+TEST(MipTexture, LanesOfSeveralTexturesEqualSingleSamples) {
+  const auto tiles = MakeTexture({"tiles", 1}), brick = MakeTexture({"brick", 2}),
+             flat = MakeTexture({"flat", 3});
+  const MipTexture* kinds[3] = {&AsMip(tiles), &AsMip(brick), &AsMip(flat)};
+  texture_internal::Rng rng(23);
+  for (int trial = 0; trial < 200; ++trial) {
+    const MipTexture* textures[MipTexture::kLanes];
+    alignas(64) float u[16], v[16], footprint[16], albedo[16];
+    const float shared = float(std::exp2(rng.Uniform(-10, 2)));
+    for (int i = 0; i < 16; ++i) {
+      textures[i] = trial % 3 == 0 ? kinds[0] : kinds[int(rng.Uniform(0, 2.999))];
+      u[i] = float(rng.Uniform(-20, 20)), v[i] = float(rng.Uniform(-20, 20));
+      footprint[i] = trial % 2 ? shared : float(std::exp2(rng.Uniform(-12, 4)));
+    }
+    MipTexture::SampleLanes(textures, u, v, footprint, albedo);
+    for (int i = 0; i < 16; ++i) {
+      const float single = textures[i]->Sample(u[i], v[i], footprint[i]);
+      ASSERT_EQ(std::bit_cast<uint32_t>(albedo[i]), std::bit_cast<uint32_t>(single))
+          << "trial " << trial << " lane " << i;
+    }
+  }
+}
+
 // Sample(u) == Sample(u + period), and the base level has no seam: the jump between the last
 // and the first column (row) is no larger than between neighbouring interior ones.
 TEST_P(EveryKind, TileWrapsSeamlessly) {
