@@ -17,15 +17,23 @@ constexpr int kLanes = LightGrid::kBatchLanes;
     float* __restrict e) {
   const float lx = light.position.x(), ly = light.position.y(), lz = light.position.z();
   const float intensity = light.intensity;
+  alignas(64) float tz[kLanes], d2[kLanes], facing[kLanes];
+  alignas(64) int32_t lit[kLanes];
+  int32_t any = 0;
   for (int i = 0; i < kLanes; ++i) {
-    const float tx = lx - px[i], ty = ly - py[i], tz = lz - pz[i];
-    const float d2 = tx * tx + (ty * ty + tz * tz);
-    const float facing = nx[i] * tx + (ny[i] * ty + nz[i] * tz);
+    const float tx = lx - px[i], ty = ly - py[i];
+    tz[i] = lz - pz[i];
+    d2[i] = tx * tx + (ty * ty + tz[i] * tz[i]);
+    facing[i] = nx[i] * tx + (ny[i] * ty + nz[i] * tz[i]);
     // Irradiance's skip test, without branches (the inputs are finite).
-    const bool lit = (lanes[i] != 0) & (d2 < reach2) & (tz > 0) & (facing > 0);
-    const float w = 1.0f - d2 * inv_reach2;
-    const float add = intensity * tz * facing * (w * w) / (d2 * d2);
-    e[i] += lit ? add : 0.0f;
+    lit[i] = (lanes[i] != 0) & (d2[i] < reach2) & (tz[i] > 0) & (facing[i] > 0);
+    any |= lit[i];
+  }
+  if (!any) return;  // out of reach, behind or below every lane (ceilings are never lit)
+  for (int i = 0; i < kLanes; ++i) {
+    const float w = 1.0f - d2[i] * inv_reach2;
+    const float add = intensity * tz[i] * facing[i] * (w * w) / (d2[i] * d2[i]);
+    e[i] += lit[i] ? add : 0.0f;
   }
 }
 

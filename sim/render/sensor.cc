@@ -16,6 +16,21 @@ constexpr int kLanes = Sensor::kBatchLanes;
 // Float offset of a pixel centre from the principal point, as Vignetting computes it.
 float CentreOffset(int x, double c) { return float(x + 0.5 - c); }
 
+// Expose's noise draws for the lanes: one hash per pixel, picking a shot and a read quantile.
+// Scalar on purpose: AVX2 has no 64-bit multiply, and the vectorised hash (emulated multiply)
+// and AVX2 gathers of the table were both slower on the project's machine.
+[[gnu::optimize("no-tree-vectorize")]] void NoiseLanes(uint64_t noise_key, uint64_t width,
+                                                       const int32_t* x, const int32_t* y,
+                                                       const float* quantiles, float* shot,
+                                                       float* read) {
+  constexpr uint64_t kQuantileMask = (1u << kQuantileBits) - 1;
+  for (int i = 0; i < kLanes; ++i) {
+    const uint64_t h = Mix64(noise_key ^ (uint64_t(y[i]) * width + uint64_t(x[i])));
+    shot[i] = quantiles[h & kQuantileMask];
+    read[i] = quantiles[(h >> 32) & kQuantileMask];
+  }
+}
+
 // Expose's arithmetic after the table and noise lookups, over the lanes.
 struct ExposeLanes {
   alignas(64) float radiance[kLanes], dx2[kLanes], dy2[kLanes];
@@ -108,21 +123,8 @@ uint8_t Sensor::Expose(float radiance, int x, int y, uint64_t noise_key) const {
     lanes.dx2[i] = column_dx2[i & 3], lanes.dy2[i] = row_dy2[i >> 2];
   }
   if (camera_.noise) {
-    // The hashes over the lanes (AVX2 has no 64-bit multiply, but the emulated one is still
-    // faster than one hash at a time), then the table loads lane by lane (AVX2 gathers were
-    // slower on the project's machine).
-    alignas(64) uint32_t shot[kLanes], read[kLanes];
-    constexpr uint64_t kQuantileMask = (1u << kQuantileBits) - 1;
-    const uint64_t width = uint64_t(camera_.width);
-    for (int i = 0; i < kLanes; ++i) {
-      const uint64_t h = Mix64(noise_key ^ (uint64_t(y[i]) * width + uint64_t(x[i])));
-      shot[i] = uint32_t(h & kQuantileMask);
-      read[i] = uint32_t((h >> 32) & kQuantileMask);
-    }
-    for (int i = 0; i < kLanes; ++i) {
-      lanes.shot[i] = normal_quantiles_[shot[i]];
-      lanes.read[i] = normal_quantiles_[read[i]];
-    }
+    NoiseLanes(noise_key, uint64_t(camera_.width), x, y, normal_quantiles_.data(), lanes.shot,
+               lanes.read);
   }
   ExposeArithmetic(lanes, float(camera_.exposure_gain), float(camera_.vignetting), inv_corner2_,
                    camera_.noise, full_well_, read_noise_);

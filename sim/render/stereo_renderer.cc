@@ -196,7 +196,13 @@ void StoreBlock(const T* values, int bx, int by, mmvo::Image<T>& image) {
     const float depth_mm = hit ? rh.ray.tfar[i] * 1000.0f + 0.5f : 0.0f;
     depth[i] = uint16_t(depth_mm < kMaxDepth_mm ? int(depth_mm) : 0);
   }
+  int32_t movers = 0;
   for (int i = 0; i < 16; ++i) {
+    movers |= int32_t(rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID) &
+              int32_t(rh.hit.instID[0][i] != EmbreeScene::kStaticInstance);
+  }
+  std::fill(instance, instance + 16, uint16_t(0));
+  for (int i = 0; movers && i < 16; ++i) {  // most packets see the static world only
     const unsigned inst = rh.hit.instID[0][i];
     const bool mover =
         rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID && inst != EmbreeScene::kStaticInstance;
@@ -224,8 +230,10 @@ void StereoRenderer::RenderView(const View& view, mmvo::Image8& image, StereoFra
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
     // Per block: every sample's hit, pixel-major ([pixel * samples + sample]).
-    std::vector<SurfaceHit> hits(size_t(16) * samples);
-    std::unique_ptr<bool[]> hit_valid(new bool[size_t(16) * samples]);
+    // (Multisampling only: at 1 spp the packet is shaded straight from the rays.)
+    const size_t queued = samples > 1 ? size_t(16) * samples : 0;
+    std::vector<SurfaceHit> hits(queued);
+    std::unique_ptr<bool[]> hit_valid(new bool[queued]);
     MultisampleShader multisample;
     uint64_t rays = 0;
     tiling.ForEachBlock(tile, [&](int bx, int by) {
