@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package mmvo needs to build, test and run. Idempotent: packages already
 # present are skipped, so a second run costs one dpkg query. Needs root (CI and dev machines are).
-# --browser also installs Chromium, which only the `report` ctest label needs (it renders the
+# qemu-user runs the renderer's shading tests on an emulated CPU without AVX (the baseline code
+# path; sim/render/CMakeLists.txt). --browser also installs Chromium, which only the `report` ctest label needs (it renders the
 # HTML report of `mmvo eval` headless).
 set -euo pipefail
 
@@ -10,6 +11,7 @@ packages=(
   libeigen3-dev libembree-dev libtbb-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libopencv-dev
   libbullet-dev libosmesa6-dev libceres-dev libnanoflann-dev libspdlog-dev libfmt-dev libpolyclipping-dev
+  qemu-user
 )
 
 if [ "${1:-}" = "--browser" ]; then
