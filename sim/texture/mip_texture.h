@@ -48,6 +48,7 @@ class MipTexture final : public Texture {
     float per_m = 1;      // texels per metre
   };
   float Bilinear(const Level& level, float u_m, float v_m) const;
+  // SampleLanes for kLanes points of this texture (SampleBatch's blocks).
   void SampleOneTexture(const float* u_m, const float* v_m, const float* footprint_m,
                         float* albedo) const;
   // SampleLanes' level of lane i, or of every lane.
