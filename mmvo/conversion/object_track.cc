@@ -441,13 +441,6 @@ void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_
     while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
     if (first == 0) continue;
     const int before_segment = poses_[pose_index[first - 1]].segment;
-    if (!on_floor[size_t(segment)] || !on_floor[size_t(before_segment)]) {
-      quarters = 0;  // a body off the floor continued its axes freely
-      continue;
-    }
-    const Segment& s = segments_[size_t(segment)];
-    const Vec3 up =
-        (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
     Trajectory& t = *trajectory;
     // The last poses before the gap (back to the segment's start) and the first after it.
     size_t before = first - 1;
@@ -457,6 +450,19 @@ void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_
     }
     size_t after = first;
     while (after + 1 < end && t[after + 1].time_s - t[first].time_s <= window) ++after;
+    // Upright on the floor around the gap: over the whole segment, or over the travel window
+    // (a segment may tilt later, e.g. found again on a few far points, and still show its
+    // path at the gap).
+    const bool upright_after = on_floor[size_t(segment)] || UprightOver(pose_index, first, after);
+    const bool upright_before =
+        on_floor[size_t(before_segment)] || UprightOver(pose_index, before, first - 1);
+    if (!upright_after || !upright_before) {
+      quarters = 0;  // a body off the floor continued its axes freely
+      continue;
+    }
+    const Segment& s = segments_[size_t(segment)];
+    const Vec3 up =
+        (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
     const std::optional<double> travel_before =
         TravelAgainstHeading(t, before, first - 1, up, options_.travel_min_m);
     const std::optional<double> travel_after =
@@ -478,6 +484,18 @@ void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_
       pose.linear() = pose.linear() * AxisAngle(up_body, quarters * M_PI / 2);
     }
   }
+}
+
+bool ObjectTrack::UprightOver(const std::vector<size_t>& pose_index, size_t from, size_t to) const {
+  const Segment& segment = segments_[size_t(poses_[pose_index[from]].segment)];
+  if (!options_.on_floor || !segment.floor_ref || segment.first_pose < 0) return false;
+  const Pose3& start = poses_[size_t(segment.first_pose)].world_from_ref;
+  const Vec3 up = start.linear() * segment.floor_ref->up;
+  for (size_t k = from; k <= to; ++k) {
+    const double tilt = TiltChange(poses_[pose_index[k]].world_from_ref, start, up);
+    if (!(tilt <= options_.on_floor_max_tilt_deg * M_PI / 180)) return false;
+  }
+  return true;
 }
 
 std::vector<Vec3> ObjectTrack::PointsOnPoses(const Segment& segment, const Trajectory& trajectory,

@@ -176,11 +176,15 @@ class ObjectTrack {
   void TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,
                      const std::vector<bool>& on_floor, bool online) const;
   ObjectShape Shape(const Segment& segment, OriginMethod method) const;
-  // Turns the poses of each segment on the floor after a gap by the quarter turns that make the
+  // Turns the poses of each segment after a gap, where the body stood upright around it, by the
+  // quarter turns that make the
   // body's turn over the gap its path's (gap_turn_from_travel); later segments, whose axes
   // continued the turned ones, turn with them.
   void TurnWithTravel(Trajectory* trajectory, const std::vector<size_t>& pose_index,
                       const std::vector<bool>& on_floor) const;
+  // True when the estimates of trajectory entries [from, to] (one segment's) tilt no farther
+  // than on_floor_max_tilt_deg from the segment's start (and it has a floor).
+  bool UprightOver(const std::vector<size_t>& pose_index, size_t from, size_t to) const;
   // Poses(), and with `recentred` the refit box of each segment (none where not refitted).
   Trajectory BuildPoses(OriginMethod method, bool online,
                         std::vector<std::optional<ObjectShape>>* recentred) const;

@@ -365,6 +365,43 @@ TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePath) {
   }
 }
 
+// As CornerBoxPose, and from frame 70 (over a second after the gap) the box tips over (about
+// its axis across the path, up to 38 degrees): that segment is not on the floor as a whole,
+// but it was upright at the gap.
+Pose3 CornerThenTipPose(int frame, double side) {
+  const Pose3 pose = CornerBoxPose(frame, side);
+  if (frame < 70) return pose;
+  return MakePose(pose.linear() * AxisAngle(Vec3(1, 0, 0), 2.0 * (frame - 70) * M_PI / 180),
+                  pose.translation());
+}
+
+TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePathThoughTheBodyTipsLater) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> before = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  const std::vector<SyntheticWorld> after = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 9)};
+  ObjectTrackOptions options;
+  options.relocalise_attempts = 3;
+  ObjectTrack track(StereoRig{}, options);
+  for (int i = 0; i < 90; ++i) {
+    const bool hidden = i >= 25 && i < 35;
+    const Scene s = Observe(corridor, i < 30 ? before : after, {0.3}, i,
+                            hidden ? std::set<int>{1} : std::set<int>{}, CornerThenTipPose);
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+  }
+  ASSERT_EQ(track.stats().segments, 2);
+  ASSERT_EQ(track.OnFloorSegments(), (std::vector<bool>{true, false})) << "the tip";
+  // Judged up to the tip: how well a tipping box is tracked is not this test's matter.
+  Trajectory upright;
+  for (const auto& pose : track.Poses(OriginMethod::kBoxCentre, false)) {
+    if (pose.time_s * 30 < 69.5) upright.push_back(pose);
+  }
+  const auto [position, rotation] = WorstError(upright, 0.3, 0, CornerThenTipPose);
+  EXPECT_LT(position, 0.05);
+  EXPECT_LT(rotation, 2 * M_PI / 180) << "the quarter turn of the path, at the gap";
+}
+
 TEST(ObjectTrackOptions, BadValuesAreRejected) {
   ObjectTrackOptions o;
   EXPECT_EQ(o.Check(), "");
