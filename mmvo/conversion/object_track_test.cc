@@ -336,23 +336,28 @@ Pose3 CornerBoxPose(int frame, double side) {
                   Vec3(side - 0.015 * (frame - kCorner), 0.5, 3.0 + 0.015 * kCorner));
 }
 
-TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePath) {
+// Tracks the corner box (hidden over frames 25-34, new looks from frame 30) for `frames`.
+void TrackCornerBox(ObjectTrack& track, int frames, Pose3 (*box_pose)(int, double)) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> before = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
   const std::vector<SyntheticWorld> after = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 9)};  // new looks
+  for (int i = 0; i < frames; ++i) {
+    const bool hidden = i >= 25 && i < 35;
+    const Scene s = Observe(corridor, i < 30 ? before : after, {0.3}, i,
+                            hidden ? std::set<int>{1} : std::set<int>{}, box_pose);
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+  }
+}
+
+TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePath) {
   for (bool from_travel : {true, false}) {
     ObjectTrackOptions options;
     options.relocalise_attempts = 3;
     options.gap_turn_from_travel = from_travel;
     ObjectTrack track(StereoRig{}, options);
-    for (int i = 0; i < 70; ++i) {
-      const bool hidden = i >= 25 && i < 35;
-      const Scene s = Observe(corridor, i < 30 ? before : after, {0.3}, i,
-                              hidden ? std::set<int>{1} : std::set<int>{}, CornerBoxPose);
-      std::vector<uint8_t> usable(s.labels.size());
-      for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
-      track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
-    }
+    TrackCornerBox(track, 70, CornerBoxPose);
     ASSERT_EQ(track.stats().segments, 2);
     const auto [position, rotation] =
         WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.3, 0, CornerBoxPose);
@@ -376,20 +381,10 @@ Pose3 CornerThenTipPose(int frame, double side) {
 }
 
 TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePathThoughTheBodyTipsLater) {
-  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
-  const std::vector<SyntheticWorld> before = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
-  const std::vector<SyntheticWorld> after = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 9)};
   ObjectTrackOptions options;
   options.relocalise_attempts = 3;
   ObjectTrack track(StereoRig{}, options);
-  for (int i = 0; i < 90; ++i) {
-    const bool hidden = i >= 25 && i < 35;
-    const Scene s = Observe(corridor, i < 30 ? before : after, {0.3}, i,
-                            hidden ? std::set<int>{1} : std::set<int>{}, CornerThenTipPose);
-    std::vector<uint8_t> usable(s.labels.size());
-    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
-    track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
-  }
+  TrackCornerBox(track, 90, CornerThenTipPose);
   ASSERT_EQ(track.stats().segments, 2);
   ASSERT_EQ(track.OnFloorSegments(), (std::vector<bool>{true, false})) << "the tip";
   // Judged up to the tip: how well a tipping box is tracked is not this test's matter.
