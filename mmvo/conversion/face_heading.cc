@@ -5,15 +5,10 @@
 #include <cmath>
 
 namespace mmvo {
-namespace {
-
-// `angle` wrapped to [-pi/4, pi/4): a box's heading is known up to a quarter turn.
 double WrapQuarter(double angle) {
   const double quarter = M_PI / 2;
   return angle - quarter * std::floor((angle + quarter / 2) / quarter);
 }
-
-}  // namespace
 
 std::optional<FaceHeading> MeasureFaceHeading(const std::vector<Vec3>& points_world,
                                               double sigma_z_m, const Vec3& up,

@@ -36,6 +36,9 @@ std::optional<FaceHeading> MeasureFaceHeading(const std::vector<Vec3>& points_wo
 // onto the faces' direction, up to a quarter turn: in [-pi/4, pi/4) [rad].
 double HeadingOffset(const Mat3& world_R_object, const FaceHeading& faces, const Vec3& up);
 
+// `angle` wrapped to [-pi/4, pi/4): a box's heading is known up to a quarter turn [rad].
+double WrapQuarter(double angle);
+
 // `angle` plus the multiple of a quarter turn that brings it nearest `reference` [rad]: a
 // sequence of offsets is continued past a quarter turn's ambiguity.
 double NearestQuarter(double angle, double reference);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mmvo/conversion/floor_motion.h"
+#include "mmvo/conversion/travel_heading.h"
 #include "mmvo/io/check_options.h"
 #include "mmvo/io/stopwatch.h"
 
@@ -27,32 +28,15 @@ Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previou
   return best;
 }
 
-// The direction of `v` about `up`, from up.unitOrthogonal() [rad].
-double DirectionAbout(const Vec3& v, const Vec3& up) {
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
-  return std::atan2(e2.dot(v), e1.dot(v));
-}
-
-// The turn about `up` of a pose's x axis [rad].
-double YawAbout(const Pose3& pose, const Vec3& up) {
-  return DirectionAbout(pose.linear().col(0), up);
-}
-
 // How a body moved along poses [from, to] of a trajectory: the direction about `up` in which
 // its origin travelled, less its mean heading (yaw about up) over them, when it travelled at
 // least `min_m` along the floor [rad]. A box carried or driven along one of its axes keeps this
 // up to quarter turns while its path turns.
 std::optional<double> TravelAgainstHeading(const Trajectory& trajectory, size_t from, size_t to,
                                            const Vec3& up, double min_m) {
-  Vec3 d = trajectory[to].pose.translation() - trajectory[from].pose.translation();
-  d -= up * up.dot(d);
-  if (d.norm() < min_m) return std::nullopt;
-  const double first_yaw = YawAbout(trajectory[from].pose, up);
-  double sum = 0;  // of the yaws unwrapped about the first
-  for (size_t i = from; i <= to; ++i) {
-    sum += std::remainder(YawAbout(trajectory[i].pose, up) - first_yaw, 2 * M_PI);
-  }
-  return DirectionAbout(d, up) - (first_yaw + sum / double(to - from + 1));
+  const std::optional<Travel> travel = MeasureTravel(trajectory, from, to, up, min_m);
+  if (!travel) return std::nullopt;
+  return travel->against_heading_rad;
 }
 
 // The centroid of an odometry's map points (zero for none).
@@ -114,6 +98,9 @@ std::string ObjectTrackOptions::Check() const {
   if (!(travel_window_s > 0 && travel_min_m > 0)) {
     return "travel_window_s and travel_min_m must be > 0";
   }
+  if (travel_heading_min_frames < 1) return "travel_heading_min_frames must be >= 1";
+  if (!(travel_heading_max_spread_deg >= 0)) return "travel_heading_max_spread_deg must be >= 0";
+  if (!(travel_heading_min_sigma_deg > 0)) return "travel_heading_min_sigma_deg must be > 0";
   if (!(on_floor_max_tilt_deg >= 0 && on_floor_max_tilt_deg <= 180)) {
     return "on_floor_max_tilt_deg must be in [0, 180]";
   }
@@ -376,9 +363,10 @@ std::optional<FaceHeading> ObjectTrack::Faces(
 
 std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajectory,
                                                      const std::vector<size_t>& pose_index,
-                                                     size_t first, size_t end,
-                                                     const Vec3& up) const {
+                                                     size_t first, size_t end, const Vec3& up,
+                                                     std::optional<double> crab) const {
   const double min_sigma = options_.face_heading_min_sigma_deg * M_PI / 180;
+  const double min_travel_sigma = options_.travel_heading_min_sigma_deg * M_PI / 180;
   std::vector<OffsetSample> samples;
   std::optional<double> last_offset;
   for (size_t i = first; i < end; ++i) {
@@ -392,15 +380,56 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
                         : samples.back().odometry_yaw_rad +
                               std::remainder(yaw - samples.back().odometry_yaw_rad, 2 * M_PI);
     if (tracked.faces) {
-      // Continued from the last offset: the odometry may drift past an eighth of a turn.
       sample.offset_rad = HeadingOffset(pose.linear(), *tracked.faces, up);
+      sample.sigma_rad = std::max(tracked.faces->sigma_rad, min_sigma);
+    } else if (crab) {
+      const std::optional<TravelOffset> travel =
+          OffsetFromTravel(trajectory, first, end, i, up, *crab, options_.travel_window_s,
+                           options_.travel_min_m, min_travel_sigma);
+      if (travel) sample.offset_rad = travel->offset_rad, sample.sigma_rad = travel->sigma_rad;
+    }
+    if (sample.offset_rad) {
+      // Continued from the last offset: the odometry may drift past an eighth of a turn.
       if (last_offset) sample.offset_rad = NearestQuarter(*sample.offset_rad, *last_offset);
       last_offset = sample.offset_rad;
-      sample.sigma_rad = std::max(tracked.faces->sigma_rad, min_sigma);
     }
     samples.push_back(sample);
   }
   return samples;
+}
+
+std::optional<double> ObjectTrack::TravelCrab(const Trajectory& trajectory,
+                                              const std::vector<size_t>& pose_index,
+                                              const std::vector<bool>& on_floor) const {
+  if (!options_.travel_heading) return std::nullopt;
+  // Over every pose on the floor whose faces were seen while it travelled: the angle between
+  // its path and its faces.
+  std::vector<double> crabs;
+  for (size_t first = 0, end = 0; first < trajectory.size(); first = end) {
+    const int segment = poses_[pose_index[first]].segment;
+    while (end < trajectory.size() && poses_[pose_index[end]].segment == segment) ++end;
+    if (!on_floor[size_t(segment)]) continue;
+    const Vec3 up = SegmentUp(segment);
+    for (size_t i = first; i < end; ++i) {
+      const std::optional<FaceHeading>& faces = poses_[pose_index[i]].faces;
+      if (!faces) continue;
+      const auto [from, to] = TravelWindow(trajectory, first, end, i, options_.travel_window_s);
+      const std::optional<Travel> travel =
+          MeasureTravel(trajectory, from, to, up, options_.travel_min_m);
+      if (!travel) continue;
+      crabs.push_back(travel->against_heading_rad -
+                      HeadingOffset(trajectory[i].pose.linear(), *faces, up));
+    }
+  }
+  if (int(crabs.size()) < options_.travel_heading_min_frames) return std::nullopt;
+  const QuarterMean crab = MeanUpToQuarter(crabs);
+  if (crab.spread_rad > options_.travel_heading_max_spread_deg * M_PI / 180) return std::nullopt;
+  return crab.angle_rad;
+}
+
+Vec3 ObjectTrack::SegmentUp(int segment) const {
+  const Segment& s = segments_[size_t(segment)];
+  return (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
 }
 
 void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,
@@ -410,16 +439,17 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   model.jump_rad = options_.face_heading_jump_deg * M_PI / 180;
   model.huber_sigmas = options_.face_heading_huber;
   model.turn_accel_rad_s2 = options_.face_heading_turn_accel_deg_s2 * M_PI / 180;
+  // Offline, the path gives the heading where the faces are not seen (travel_heading).
+  const std::optional<double> crab = TravelCrab(*trajectory, pose_index, on_floor);
   // One segment at a time: each has body axes of its own.
   for (size_t first = 0, end = 0; first < trajectory->size(); first = end) {
     const int segment = poses_[pose_index[first]].segment;
     while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
     if (!on_floor[size_t(segment)]) continue;
-    const Segment& s = segments_[size_t(segment)];
-    const Vec3 up =
-        (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
-    const std::vector<std::optional<double>> turns =
-        SmoothOffsets(OffsetSamples(*trajectory, pose_index, first, end, up), model, online);
+    const Vec3 up = SegmentUp(segment);
+    const std::vector<std::optional<double>> turns = SmoothOffsets(
+        OffsetSamples(*trajectory, pose_index, first, end, up, online ? std::nullopt : crab), model,
+        online);
     for (size_t i = first; i < end; ++i) {
       if (!turns[i - first]) continue;
       // About the frame's points where it has them: those were seen where they are, and the
@@ -460,9 +490,7 @@ void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_
       quarters = 0;  // a body off the floor continued its axes freely
       continue;
     }
-    const Segment& s = segments_[size_t(segment)];
-    const Vec3 up =
-        (poses_[size_t(s.first_pose)].world_from_ref.linear() * s.floor_ref->up).normalized();
+    const Vec3 up = SegmentUp(segment);
     const std::optional<double> travel_before =
         TravelAgainstHeading(t, before, first - 1, up, options_.travel_min_m);
     const std::optional<double> travel_after =

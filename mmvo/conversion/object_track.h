@@ -80,7 +80,16 @@ struct ObjectTrackOptions {
   bool gap_turn_from_travel = true;
   double travel_window_s = 1.0;  // the poses a travel direction is taken over [s]
   double travel_min_m = 0.15;    // the least distance over them that gives a direction [m]
-  std::string Check() const;     // empty when valid
+  // Offline, where a frame's faces are not seen, its body's path gives its heading (box_centre
+  // poses of segments on the floor): the direction of travel over the travel window about the
+  // pose, less the one angle the body kept to its path (up to a quarter turn) where its faces
+  // were seen, enters the faces' smoother as a measurement.
+  bool travel_heading = true;
+  int travel_heading_min_frames = 30;         // frames with faces and travel that give the angle
+  double travel_heading_max_spread_deg = 10;  // their RMS about it beyond which the body is not
+                                              // taken as keeping one angle to its path [deg]
+  double travel_heading_min_sigma_deg = 1;    // a path's direction is never surer than this [deg]
+  std::string Check() const;                  // empty when valid
 };
 
 // How far a stereo point lies beyond a body's sphere (centre, radius; negative: inside), where
@@ -167,10 +176,21 @@ class ObjectTrack {
   std::optional<FaceHeading> Faces(const StereoFrame& frame, const std::vector<int>& features,
                                    const Pose3& world_from_cam,
                                    const std::optional<GroundPlane>& floor_in_cam) const;
-  // The offsets of trajectory poses [first, end) (one segment) from their faces, about `up`.
+  // The offsets of trajectory poses [first, end) (one segment) from their faces, about `up`;
+  // with `crab`, also from the path of the poses whose faces were not seen (travel_heading).
   std::vector<OffsetSample> OffsetSamples(const Trajectory& trajectory,
                                           const std::vector<size_t>& pose_index, size_t first,
-                                          size_t end, const Vec3& up) const;
+                                          size_t end, const Vec3& up,
+                                          std::optional<double> crab) const;
+  // The angle between the body's path and its faces' heading, up to a quarter turn, over the
+  // poses on the floor that saw its faces while it travelled; none where they are fewer than
+  // travel_heading_min_frames or spread wider than travel_heading_max_spread_deg (the body
+  // does not keep one angle to its path) [rad].
+  std::optional<double> TravelCrab(const Trajectory& trajectory,
+                                   const std::vector<size_t>& pose_index,
+                                   const std::vector<bool>& on_floor) const;
+  // The floor's up (ground frame) of a segment with a floor.
+  Vec3 SegmentUp(int segment) const;
   // Turns the box_centre poses of segments on the floor onto the faces' heading; `pose_index`
   // gives the poses_ entry of each trajectory pose.
   void TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t>& pose_index,

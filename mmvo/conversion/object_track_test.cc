@@ -423,6 +423,12 @@ TEST(ObjectTrackOptions, BadValuesAreRejected) {
   o = {};
   o.travel_min_m = 0;
   EXPECT_NE(o.Check(), "");
+  o = {};
+  o.travel_heading_min_sigma_deg = 0;
+  EXPECT_NE(o.Check(), "");
+  o = {};
+  o.travel_heading_min_frames = 0;
+  EXPECT_NE(o.Check(), "");
   ObjectTrackerOptions t;
   t.origin = "middle";
   EXPECT_NE(t.Check(), "");
