@@ -17,6 +17,7 @@ evals=()
 for seq in seq1_l_shaped_static seq2_s_shaped_static seq3_l_shaped_one_box \
            seq4_s_shaped_one_box seq5_forward_back_two_boxes; do
   dir="$output/$seq"
+  mkdir -p "$dir"  # mmvo simulate writes into an existing folder only
   if [ ! -f "$dir/dataset/meta.json" ]; then
     "$mmvo" simulate "$root/scenarios/paper/$seq.yaml" -o "$dir/dataset"
   fi
