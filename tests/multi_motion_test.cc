@@ -98,11 +98,11 @@ void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
 // square track (mover 1) receding at 6.7-7.6 m, then crossing. The robot's and the
 // segmentation's bounds are the acceptance's. Of the objects' acceptance (issue 16: 0.08 m,
 // 0.05 m, 1.5 deg, 90 %), only the spinner's position and coverage are met on this stretch;
-// the other bounds guard today's figures (spinner: offset 0.043 m, rotation 8.6 deg; runner:
-// position 0.199 m, offset 0.126 m, rotation 85 deg, coverage after detection 84 %) against
-// regression, and move towards the acceptance as the method improves. The runner's rotation is
-// set by the quarter turn its axes are continued by across its gap (-44 or -122 deg after the
-// same gap, by small changes elsewhere), so its bound only catches worse than that. The runner is
+// the other bounds guard today's figures (spinner: offset 0.041 m, rotation 4.9 deg; runner:
+// position 0.095 m, offset 0.071 m, rotation 14.6 deg, coverage after detection 84 %) against
+// regression, and move towards the acceptance as the method improves. The runner's rotation was
+// set by the quarter turn its axes were continued by across its gap (85 deg, and 31 deg since
+// the gap turn); since its path gives its first seconds their heading, 14.6 deg. The runner is
 // detected after 126 frames (issue 15's bound is 30: it recedes along the optical axis until frame
 // 75, docs/tracking.md); the detection bound here guards that figure too.
 TEST(Gate, ObjectsOfSequenceFive) {
@@ -115,9 +115,9 @@ TEST(Gate, ObjectsOfSequenceFive) {
   spinner.max_rotation_deg = 7;  // 4.9 deg with the faces' heading (8.6 deg before it)
   ExpectObjectWithin(e, 2, spinner);
   ObjectBounds runner;
-  runner.max_position_m = 0.25;
-  runner.max_offset_position_m = 0.14;
-  runner.max_rotation_deg = 135;
+  runner.max_position_m = 0.15;
+  runner.max_offset_position_m = 0.1;
+  runner.max_rotation_deg = 25;
   runner.min_coverage_after_detection = 0.75;
   ExpectObjectWithin(e, 1, runner);
 }

@@ -161,6 +161,15 @@ std::optional<Pose3> ObjectTrack::Relocalise(const StereoFrame& frame,
   return cam_from_ref.inverse();
 }
 
+bool ObjectTrack::TiltsOffTheFloor(const Pose3& ref_from_cam, const Pose3& world_from_cam) const {
+  const Segment& segment = segments_.back();
+  if (!options_.on_floor || !segment.floor_ref || segment.first_pose < 0) return false;
+  const Pose3& start = poses_[size_t(segment.first_pose)].world_from_ref;
+  const double tilt = TiltChange(world_from_cam * ref_from_cam.inverse(), start,
+                                 start.linear() * segment.floor_ref->up);
+  return !(tilt <= options_.on_floor_max_tilt_deg * M_PI / 180);
+}
+
 std::optional<PosePrior> ObjectTrack::MotionPrior(const StereoFrame& frame,
                                                   const Pose3& world_from_cam) const {
   const int window = options_.motion_prior_window;
@@ -309,7 +318,8 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       // Found again by its points, then tracked on against the map it had (or a map started
       // there, where that one does not match).
       found_at = Relocalise(frame, usable);
-      if (!found_at) {
+      if (!found_at ||
+          (options_.relocalise_upright && TiltsOffTheFloor(*found_at, world_from_cam))) {
         ++failed_attempts_;
         return false;
       }

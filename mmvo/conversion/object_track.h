@@ -38,7 +38,12 @@ struct ObjectTrackOptions {
   double relocalise_ratio = 0.8;     // best distance below this share of the second best
   int relocalise_min_inliers = 6;    // PnP inliers that find the body again
   int relocalise_attempts = 10;      // failed frames with features before a new segment
-  PnpOptions relocalise_pnp;         // the pose of the frame against the body's points
+  // With on_floor, a pose found again that tilts the body farther than on_floor_max_tilt_deg
+  // from its segment's start is refused (a failed attempt): a far body's few points can match
+  // its map tilted, and a body that did tip over in the gap starts a new segment, upright on
+  // its own start.
+  bool relocalise_upright = true;
+  PnpOptions relocalise_pnp;  // the pose of the frame against the body's points
   OriginOptions origin;
   // The motion prior (off by default: see docs/objects.md): each frame's pose is expected where
   // the body's mean velocity in the ground frame over its last poses (its centre's shift and its
@@ -167,6 +172,9 @@ class ObjectTrack {
   // Clears the usable flags of the features too far from the body (gate_margin_m); returns
   // how many.
   int GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>* usable) const;
+  // Whether a pose found again (ref_from_cam) tilts the body farther than
+  // on_floor_max_tilt_deg from its segment's start (with on_floor and a floor).
+  bool TiltsOffTheFloor(const Pose3& ref_from_cam, const Pose3& world_from_cam) const;
   // The motion prior for this frame, when the last two frames were tracked.
   std::optional<PosePrior> MotionPrior(const StereoFrame& frame, const Pose3& world_from_cam) const;
   void Record(const StereoFrame& frame, const Pose3& ref_from_cam, const Pose3& world_from_cam,

@@ -397,6 +397,51 @@ TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePathThoughTheBodyTipsLater) {
   EXPECT_LT(rotation, 2 * M_PI / 180) << "the quarter turn of the path, at the gap";
 }
 
+// As CornerBoxPose up to its gap; in the gap it tips over (30 degrees about its axis across
+// the path) and comes back, with the same looks, driving on tipped.
+Pose3 TipInTheGapPose(int frame, double side) {
+  const Pose3 upright = MakePose(Mat3::Identity(), Vec3(side, 0.5, 3.0 + 0.015 * frame));
+  if (frame < 30) return upright;
+  return MakePose(AxisAngle(Vec3(1, 0, 0), 30 * M_PI / 180), upright.translation());
+}
+
+TEST(ObjectTrack, ABodyFoundAgainTippedOverStartsASegmentOfItsOwn) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  for (bool upright : {true, false}) {
+    ObjectTrackOptions options;
+    options.relocalise_attempts = 3;
+    options.relocalise_upright = upright;
+    ObjectTrack track(StereoRig{}, options);
+    for (int i = 0; i < 60; ++i) {
+      const bool hidden = i >= 25 && i < 35;
+      const Scene s = Observe(corridor, boxes, {0.3}, i,
+                              hidden ? std::set<int>{1} : std::set<int>{}, TipInTheGapPose);
+      std::vector<uint8_t> usable(s.labels.size());
+      for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+      track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+    }
+    if (upright) {
+      // Found again tipped: refused three times, then a segment upright on its own start.
+      EXPECT_EQ(track.stats().relocalisations, 0);
+      EXPECT_EQ(track.OnFloorSegments(), (std::vector<bool>{true, true}));
+    } else {
+      EXPECT_EQ(track.stats().relocalisations, 1);
+      EXPECT_EQ(track.OnFloorSegments(), (std::vector<bool>{false})) << "tipped by 30 degrees";
+    }
+    // Either way the positions hold (the rotation after a new segment continues the body's
+    // axes across the gap, a quarter turn at a time: not this test's matter).
+    const Trajectory poses = track.Poses(OriginMethod::kBoxCentre, false);
+    double worst = 0;
+    for (const auto& p : poses) {
+      const int frame = int(std::lround(p.time_s * 30));
+      worst = std::max(worst,
+                       (p.pose.translation() - TipInTheGapPose(frame, 0.3).translation()).norm());
+    }
+    EXPECT_LT(worst, 0.1) << "relocalise_upright " << upright;
+  }
+}
+
 TEST(ObjectTrackOptions, BadValuesAreRejected) {
   ObjectTrackOptions o;
   EXPECT_EQ(o.Check(), "");

@@ -86,6 +86,7 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.track.relocalise_ratio", &t.relocalise_ratio},
       {"objects.track.relocalise_min_inliers", &t.relocalise_min_inliers},
       {"objects.track.relocalise_attempts", &t.relocalise_attempts},
+      {"objects.track.relocalise_upright", &t.relocalise_upright},
       {"objects.track.relocalise_pnp.threshold_px", &t.relocalise_pnp.threshold_px},
       {"objects.track.relocalise_pnp.confidence", &t.relocalise_pnp.confidence},
       {"objects.track.relocalise_pnp.max_iterations", &t.relocalise_pnp.max_iterations},
