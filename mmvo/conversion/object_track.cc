@@ -450,16 +450,16 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   model.huber_sigmas = options_.face_heading_huber;
   model.turn_accel_rad_s2 = options_.face_heading_turn_accel_deg_s2 * M_PI / 180;
   // Offline, the path gives the heading where the faces are not seen (travel_heading).
-  const std::optional<double> crab = TravelCrab(*trajectory, pose_index, on_floor);
+  const std::optional<double> crab =
+      online ? std::nullopt : TravelCrab(*trajectory, pose_index, on_floor);
   // One segment at a time: each has body axes of its own.
   for (size_t first = 0, end = 0; first < trajectory->size(); first = end) {
     const int segment = poses_[pose_index[first]].segment;
     while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
     if (!on_floor[size_t(segment)]) continue;
     const Vec3 up = SegmentUp(segment);
-    const std::vector<std::optional<double>> turns = SmoothOffsets(
-        OffsetSamples(*trajectory, pose_index, first, end, up, online ? std::nullopt : crab), model,
-        online);
+    const std::vector<std::optional<double>> turns =
+        SmoothOffsets(OffsetSamples(*trajectory, pose_index, first, end, up, crab), model, online);
     for (size_t i = first; i < end; ++i) {
       if (!turns[i - first]) continue;
       // About the frame's points where it has them: those were seen where they are, and the
