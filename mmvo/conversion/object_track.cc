@@ -28,15 +28,16 @@ Mat3 ContinuedAxes(OriginMethod method, const Mat3& world_R, const Mat3& previou
   return best;
 }
 
-// How a body moved along poses [from, to] of a trajectory: the direction about `up` in which
-// its origin travelled, less its mean heading (yaw about up) over them, when it travelled at
-// least `min_m` along the floor [rad]. A box carried or driven along one of its axes keeps this
-// up to quarter turns while its path turns.
-std::optional<double> TravelAgainstHeading(const Trajectory& trajectory, size_t from, size_t to,
-                                           const Vec3& up, double min_m) {
-  const std::optional<Travel> travel = MeasureTravel(trajectory, from, to, up, min_m);
-  if (!travel) return std::nullopt;
-  return travel->against_heading_rad;
+// The end of the trajectory entries of the segment that entry `first` starts (`pose_index`
+// gives the poses_ entry of each).
+size_t SegmentEnd(const std::vector<ObjectPose>& poses, const std::vector<size_t>& pose_index,
+                  size_t first) {
+  size_t end = first;
+  while (end < pose_index.size() &&
+         poses[pose_index[end]].segment == poses[pose_index[first]].segment) {
+    ++end;
+  }
+  return end;
 }
 
 // The centroid of an odometry's map points (zero for none).
@@ -415,9 +416,9 @@ std::optional<double> ObjectTrack::TravelCrab(const Trajectory& trajectory,
   // Over every pose on the floor whose faces were seen while it travelled: the angle between
   // its path and its faces.
   std::vector<double> crabs;
-  for (size_t first = 0, end = 0; first < trajectory.size(); first = end) {
+  for (size_t first = 0, end = 0; first < pose_index.size(); first = end) {
     const int segment = poses_[pose_index[first]].segment;
-    while (end < trajectory.size() && poses_[pose_index[end]].segment == segment) ++end;
+    end = SegmentEnd(poses_, pose_index, first);
     if (!on_floor[size_t(segment)]) continue;
     const Vec3 up = SegmentUp(segment);
     for (size_t i = first; i < end; ++i) {
@@ -453,9 +454,9 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   const std::optional<double> crab =
       online ? std::nullopt : TravelCrab(*trajectory, pose_index, on_floor);
   // One segment at a time: each has body axes of its own.
-  for (size_t first = 0, end = 0; first < trajectory->size(); first = end) {
+  for (size_t first = 0, end = 0; first < pose_index.size(); first = end) {
     const int segment = poses_[pose_index[first]].segment;
-    while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
+    end = SegmentEnd(poses_, pose_index, first);
     if (!on_floor[size_t(segment)]) continue;
     const Vec3 up = SegmentUp(segment);
     const std::vector<std::optional<double>> turns =
@@ -476,9 +477,9 @@ void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_
                                  const std::vector<bool>& on_floor) const {
   const double window = options_.travel_window_s;
   int quarters = 0;  // the turn of the segments so far, which later ones continued
-  for (size_t first = 0, end = 0; first < trajectory->size(); first = end) {
+  for (size_t first = 0, end = 0; first < pose_index.size(); first = end) {
     const int segment = poses_[pose_index[first]].segment;
-    while (end < trajectory->size() && poses_[pose_index[end]].segment == segment) ++end;
+    end = SegmentEnd(poses_, pose_index, first);
     if (first == 0) continue;
     const int before_segment = poses_[pose_index[first - 1]].segment;
     Trajectory& t = *trajectory;
@@ -501,17 +502,21 @@ void ObjectTrack::TurnWithTravel(Trajectory* trajectory, const std::vector<size_
       continue;
     }
     const Vec3 up = SegmentUp(segment);
-    const std::optional<double> travel_before =
-        TravelAgainstHeading(t, before, first - 1, up, options_.travel_min_m);
-    const std::optional<double> travel_after =
-        TravelAgainstHeading(t, first, after, up, options_.travel_min_m);
+    // How the body moved against its heading over each window (a box carried or driven along
+    // one of its axes keeps this up to quarter turns while its path turns).
+    const std::optional<Travel> travel_before =
+        MeasureTravel(t, before, first - 1, up, options_.travel_min_m);
+    const std::optional<Travel> travel_after =
+        MeasureTravel(t, first, after, up, options_.travel_min_m);
     int turn = 0;
     if (travel_before && travel_after) {
       // The quarter turns of the axes after the gap (those of the segments before included)
       // that keep the body's path along the same body axis.
-      turn = int(std::lround(
-          std::remainder(*travel_after - quarters * M_PI / 2 - *travel_before, 2 * M_PI) /
-          (M_PI / 2)));
+      turn =
+          int(std::lround(std::remainder(travel_after->against_heading_rad - quarters * M_PI / 2 -
+                                             travel_before->against_heading_rad,
+                                         2 * M_PI) /
+                          (M_PI / 2)));
     }
     quarters += turn;
     if (quarters % 4 == 0) continue;
