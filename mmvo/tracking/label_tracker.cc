@@ -53,6 +53,57 @@ double MedianResidual2(const std::vector<Correspondence>& c, const std::vector<i
   return r[r.size() / 2];
 }
 
+// A group of a mover label's features that lies apart from the label's main group.
+struct Stray {
+  int from = -1;              // the label it was detached from
+  std::vector<int> features;  // its features, those without depth included
+};
+
+// The groups of each mover label's features that lie apart from its main group (DetachedGroups),
+// the features without depth going with the stereo feature nearest to them in the image.
+// `with_depth` receives each mover label's stereo features.
+std::vector<Stray> FindStrays(const StereoFrame& frame, const std::vector<int>& labels,
+                              const std::vector<int>& carried, const LabelSplitOptions& options,
+                              std::map<int, std::vector<int>>* with_depth) {
+  std::map<int, std::vector<int>> without_depth;
+  for (size_t f = 0; f < labels.size(); ++f) {
+    const int label = labels[f];
+    if (label <= LabelRegistry::kStatic) continue;
+    (frame.features[f].HasStereo() ? *with_depth : without_depth)[label].push_back(int(f));
+  }
+  std::vector<Stray> strays;
+  for (const auto& [label, features] : *with_depth) {
+    std::vector<Vec3> points;
+    std::vector<bool> held;
+    for (int f : features) {
+      points.push_back(frame.features[f].point_cam);
+      held.push_back(carried[f] == label);
+    }
+    std::map<int, int> stray_of;  // feature -> index into strays
+    for (const std::vector<int>& group : DetachedGroups(points, held, options)) {
+      Stray stray{label, {}};
+      for (int i : group) {
+        stray_of[features[i]] = int(strays.size());
+        stray.features.push_back(features[i]);
+      }
+      strays.push_back(std::move(stray));
+    }
+    if (stray_of.empty()) continue;
+    for (int f : without_depth[label]) {
+      int nearest = -1;
+      double best = 0;
+      for (int g : features) {
+        const double d = (frame.features[g].pixel - frame.features[f].pixel).squaredNorm();
+        if (nearest < 0 || d < best) nearest = g, best = d;
+      }
+      if (const auto s = stray_of.find(nearest); s != stray_of.end()) {
+        strays[s->second].features.push_back(f);
+      }
+    }
+  }
+  return strays;
+}
+
 }  // namespace
 
 std::string LabelTrackerOptions::Check() const {
@@ -80,9 +131,11 @@ std::string LabelTrackerOptions::Check() const {
     return "scan_baseline_frames must be >= 0 and scan_min_frames >= 1";
   }
   if (std::string e = scan.Check(); !e.empty()) return "scan: " + e;
+  if (std::string e = split.Check(); !e.empty()) return "split: " + e;
   if (!(object_extent_m > 0)) return "object_extent_m must be > 0";
   if (retire_after_keyframes < 1) return "retire_after_keyframes must be >= 1";
   if (!(ground_band_m >= 0)) return "ground_band_m must be >= 0";
+  if (split_labels != 0 && split_labels != 1) return "split_labels must be 0 or 1";
   return "";
 }
 
@@ -182,6 +235,8 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
       labels[f] = votes[f].best;
     }
   }
+
+  const std::vector<int> carried = labels;  // the labels the window's votes continue
   KeyframePoints points{
       correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}, {}, {}};
   points.voted.reserve(matches.size());
@@ -206,6 +261,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
     verified[matches[i].to] = resolved.verified[i];
   }
   ConfirmOrReject(matches, points, resolved, &labels);
+  DetachStrays(frame, carried, baseline, window_matches, &labels, &verified);
   ScanStatic(frame, baseline, window_matches, &labels, &verified);
   LabelNewPoints(frame, &labels);
   LabelFloor(frame, ground, verified, &labels);
@@ -428,6 +484,75 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
     }
     join(GrowMover(b.correspondences, own, still_static, motion, b.static_motion, options_.scan),
          label);
+  }
+}
+
+void LabelTracker::DetachStrays(const StereoFrame& frame, const std::vector<int>& carried,
+                                const LongBaseline& b,
+                                const std::vector<std::vector<FeatureMatch>>& window_matches,
+                                std::vector<int>* labels, std::vector<uint8_t>* verified) {
+  // Without the long baseline nothing tells a stray from its body.
+  if (!options_.split_labels || !b.valid) return;
+  std::map<int, std::vector<int>> with_depth;
+  const std::vector<Stray> strays =
+      FindStrays(frame, *labels, carried, options_.split, &with_depth);
+  if (strays.empty()) return;
+  std::vector<int> in_baseline(labels->size(), -1);  // feature -> long-baseline correspondence
+  for (size_t i = 0; i < b.matches.size(); ++i) in_baseline[b.matches[i].to] = int(i);
+  // Per label, the long-baseline correspondences of its points that stay (its main group).
+  std::vector<uint8_t> is_stray(labels->size(), 0);
+  for (const Stray& stray : strays) {
+    for (int f : stray.features) is_stray[f] = 1;
+  }
+  std::map<int, std::vector<int>> main_members;
+  for (const auto& [label, features] : with_depth) {
+    for (int f : features) {
+      if (!is_stray[f] && in_baseline[f] >= 0) main_members[label].push_back(in_baseline[f]);
+    }
+  }
+  std::vector<int> taken(labels->begin(), labels->end());
+  std::sort(taken.begin(), taken.end());
+  taken.erase(std::unique(taken.begin(), taken.end()), taken.end());
+  std::vector<int> now(labels->size(), LabelRegistry::kNoLabel);  // the strays' new labels
+  std::vector<int> was(labels->size(), LabelRegistry::kNoLabel);
+  for (const Stray& stray : strays) {
+    std::vector<int> members;
+    for (int f : stray.features) {
+      if (in_baseline[f] >= 0) members.push_back(in_baseline[f]);
+    }
+    // A stray that moves with its label's main group over the long baseline is the same body,
+    // seen apart (a large box's sparse faces): it stays. So does one of a mover with no motion
+    // of its own there (it stands still): nothing tells the two apart.
+    Pose3 body_motion;
+    if (members.empty() || !b.mover_motions.count(stray.from) ||
+        !FitStaticMotion(b.correspondences, main_members[stray.from], options_.evidence.inlier_chi2,
+                         &body_motion) ||
+        MedianResidual2(b.correspondences, members, body_motion) <= options_.same_motion_chi2) {
+      continue;
+    }
+    // A stray that moves apart from the static world over the long baseline is a body of its
+    // own (or a mover lost lately); one that does not is the static world's.
+    Pose3 motion;
+    int label = LabelRegistry::kStatic;
+    if (int(members.size()) >= options_.scan.min_points &&
+        MovesApart(b.correspondences, members, b.static_motion, options_.scan, &motion)) {
+      label = NewOrRecognised(frame, stray.features, taken), taken.push_back(label);
+    }
+    for (int f : stray.features) {
+      (*labels)[f] = label, was[f] = stray.from, now[f] = label;
+      (*verified)[f] = label != LabelRegistry::kStatic && in_baseline[f] >= 0;
+    }
+  }
+  // The window's key frames learn it too: their votes would bring the old label back.
+  for (size_t j = 0; j < window_matches.size(); ++j) {
+    for (const FeatureMatch& m : window_matches[j]) {
+      int& old = history_[j].labels[m.from];
+      if (now[m.to] == LabelRegistry::kNoLabel) continue;
+      if (old == was[m.to] || old == LabelRegistry::kStatic) {
+        old = now[m.to];
+        history_[j].verified[m.from] = (*verified)[m.to];
+      }
+    }
   }
 }
 

@@ -24,6 +24,7 @@
 #include "mmvo/tracking/knn_labels.h"
 #include "mmvo/tracking/label_evidence.h"
 #include "mmvo/tracking/label_registry.h"
+#include "mmvo/tracking/label_split.h"
 #include "mmvo/tracking/motion_scan.h"
 #include "mmvo/tracking/reidentify.h"
 #include "mmvo/tracking/window_vote.h"
@@ -68,6 +69,11 @@ struct LabelTrackerOptions {
   int scan_min_frames = 10;       // before one is that old: the oldest key frame, if at least this
                                   // old [frames]
   MotionScanOptions scan;         // slow and small movers over the long baseline (motion_scan.h)
+  int split_labels = 0;           // 1: a mover's points that lie apart from its main group and
+                                  // move otherwise are a body of their own or static
+                                  // (DetachStrays); 0: off (see docs/tracking.md, the runner's
+                                  // far segments of sequence V)
+  LabelSplitOptions split;        // what lies apart (label_split.h)
   double object_extent_m = 2.5;   // clusters smaller than this may be objects; the static
                                   // world is the widest cluster (extent: the diagonal of its
                                   // points' 10-90 % box) [m]
@@ -164,6 +170,15 @@ class LabelTracker {
   void ShedStaticPoints(const LongBaseline& baseline,
                         const std::vector<std::vector<FeatureMatch>>& window_matches,
                         std::vector<int>* labels, std::vector<uint8_t>* verified);
+  // With split_labels: each group of a mover's features that lies apart from its main group
+  // (DetachedGroups; `carried`: per feature, the label its window vote continues) and does not
+  // move with the main group over the long baseline leaves the label, here and in the window's
+  // key frames. It is a new motion (NewOrRecognised) when it moves apart from the static world,
+  // else static.
+  void DetachStrays(const StereoFrame& frame, const std::vector<int>& carried,
+                    const LongBaseline& baseline,
+                    const std::vector<std::vector<FeatureMatch>>& window_matches,
+                    std::vector<int>* labels, std::vector<uint8_t>* verified);
   void ScanStatic(const StereoFrame& frame, const LongBaseline& baseline,
                   const std::vector<std::vector<FeatureMatch>>& window_matches,
                   std::vector<int>* labels, std::vector<uint8_t>* verified);

@@ -131,6 +131,23 @@ TEST(LabelTracker, AMovingBoxGetsItsOwnLabelAndKeepsIt) {
   EXPECT_EQ(tracker.registry().stats().at(box).first_frame, 5);
 }
 
+TEST(LabelTracker, WithLabelSplitsABoxStaysOneLabel) {
+  // The box's faces are linked by their points: the split leaves the label whole.
+  Scene scene;
+  scene.box = MakeBox(5);
+  scene.world_from_box = [](int frame) {
+    return MakePose(Mat3::Identity(), Vec3(0.6 - 0.02 * frame, 0.2, 3.0 + 0.02 * frame));
+  };
+  LabelTrackerOptions options;
+  options.split_labels = 1;
+  LabelTracker tracker(StereoRig{}, options);
+  const LabelCounts counts = RunTracker(scene, 45, 10, &tracker);
+  const auto [box, box_share] = Dominant(counts.at(1));
+  EXPECT_GT(box, 0);
+  EXPECT_GT(box_share, 0.9);
+  EXPECT_EQ(tracker.registry().stats().size(), 2u);
+}
+
 TEST(LabelTracker, ABoxThatStartsMovingLeavesTheStaticLabel) {
   Scene scene;
   scene.box = MakeBox(8);
@@ -229,6 +246,12 @@ TEST(LabelTracker, RefusesInvalidOptions) {
   o = {};
   o.ground_band_m = -1;
   EXPECT_NE(o.Check(), "");
+  o = {};
+  o.split_labels = 2;
+  EXPECT_NE(o.Check().find("split_labels"), std::string::npos) << o.Check();
+  o = {};
+  o.split.link_m = -1;
+  EXPECT_NE(o.Check().find("split: link_m"), std::string::npos) << o.Check();
 }
 
 }  // namespace
