@@ -71,6 +71,7 @@ std::string ObjectTrackOptions::Check() const {
   if (std::string e = origin.Check(); !e.empty()) return "origin: " + e;
   if (std::string e = relocalise_pnp.Check(); !e.empty()) return "relocalise_pnp: " + e;
   if (min_features < odometry.min_inliers) return "min_features must be >= odometry.min_inliers";
+  if (min_segment_poses < 1) return "min_segment_poses must be >= 1";
   if (min_landmark_found < 1) return "min_landmark_found must be >= 1";
   if (relocalise_max_distance < 0 || relocalise_max_distance > 256) {
     return "relocalise_max_distance must be in [0, 256]";
@@ -632,11 +633,14 @@ ObjectShape ObjectTrack::OutputShape(int segment) const {
 Trajectory ObjectTrack::BuildPoses(OriginMethod method, bool online,
                                    std::vector<std::optional<ObjectShape>>* recentred) const {
   if (recentred) recentred->assign(segments_.size(), std::nullopt);
+  std::vector<int> segment_poses(segments_.size(), 0);
+  for (const ObjectPose& p : poses_) ++segment_poses[size_t(p.segment)];
   std::vector<std::optional<Pose3>> final_ref_from_object;
   for (size_t s = 0; s < segments_.size(); ++s) {
     const ObjectShape shape = FinalShape(int(s), method);
-    final_ref_from_object.push_back(shape.points > 0 ? std::optional(shape.ref_from_object)
-                                                     : std::nullopt);
+    const bool too_short = !online && segment_poses[s] < options_.min_segment_poses;
+    final_ref_from_object.push_back(
+        shape.points > 0 && !too_short ? std::optional(shape.ref_from_object) : std::nullopt);
   }
   const std::vector<bool> on_floor = OnFloorSegments();
   Trajectory trajectory;
@@ -644,8 +648,8 @@ Trajectory ObjectTrack::BuildPoses(OriginMethod method, bool online,
   int last_segment = -1;
   Mat3 continuation = Mat3::Identity();  // the segment's turn of the body axes
   for (const ObjectPose& p : poses_) {
-    // No body frame without points: a segment that kept none, or (online) a pose before its
-    // first points.
+    // No body frame without points: a segment that kept none (or, offline, one too short to
+    // trust), or (online) a pose before its first points.
     const std::optional<Pose3>& final_frame = final_ref_from_object[size_t(p.segment)];
     if (!final_frame) continue;
     const ObjectShape& online_shape = p.online[int(method)];

@@ -27,6 +27,8 @@ OdometryOptions ObjectOdometryDefaults();
 struct ObjectTrackOptions {
   OdometryOptions odometry = ObjectOdometryDefaults();
   int min_features = 10;       // a frame with fewer features of the label is a gap
+  int min_segment_poses = 10;  // offline, a segment with fewer poses is left out: its origin and
+                               // axes rest on a few frames' points (online: all are kept)
   double gate_margin_m = 1.5;  // a feature of the label whose stereo point lies farther than this
                                // beyond the body's radius from its centre (DistanceBeyondBody:
                                // two depth sigmas along its ray allowed), where the odometry

@@ -303,13 +303,11 @@ TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   EXPECT_LT(faces_rotation, 0.3 * M_PI / 180) << "the heading's floor sigma";
 }
 
-TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
+// A box tracked for 20 frames, hidden for 10, then back with new looks for 30 frames.
+void TrackHiddenThenNewLooks(ObjectTrack& track) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> before = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
   const std::vector<SyntheticWorld> after = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 9)};  // new looks
-  ObjectTrackOptions options;
-  options.relocalise_attempts = 3;
-  ObjectTrack track(StereoRig{}, options);
   for (int i = 0; i < 60; ++i) {
     const bool hidden = i >= 20 && i < 30;
     const Scene s = Observe(corridor, i < 30 ? before : after, {0.0}, i,
@@ -318,10 +316,36 @@ TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
     for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
     track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
   }
+}
+
+TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
+  ObjectTrackOptions options;
+  options.relocalise_attempts = 3;
+  ObjectTrack track(StereoRig{}, options);
+  TrackHiddenThenNewLooks(track);
   EXPECT_EQ(track.stats().segments, 2);
   EXPECT_EQ(track.stats().relocalisations, 0);
   EXPECT_EQ(track.stats().gaps, 10 + 3) << "hidden, then three failed attempts";
   EXPECT_EQ(track.stats().tracked, 60 - 13);
+}
+
+TEST(ObjectTrack, OfflineASegmentShorterThanTheLeastIsLeftOut) {
+  ObjectTrackOptions options;
+  options.relocalise_attempts = 3;
+  options.min_segment_poses = 21;  // the first segment has 20 poses, the second 27
+  ObjectTrack track(StereoRig{}, options);
+  TrackHiddenThenNewLooks(track);
+  ASSERT_EQ(track.stats().segments, 2);
+  const Trajectory offline = track.Poses(OriginMethod::kBoxCentre, false);
+  ASSERT_EQ(offline.size(), 27u);
+  EXPECT_NEAR(offline.front().time_s, track.poses()[20].time_s, 1e-9) << "the second segment's";
+  options.min_segment_poses = 20;
+  ObjectTrack all(StereoRig{}, options);
+  TrackHiddenThenNewLooks(all);
+  EXPECT_EQ(all.Poses(OriginMethod::kBoxCentre, false).size(), 47u);
+  // Online, a segment's length is not known while it runs: all are kept.
+  EXPECT_EQ(track.Poses(OriginMethod::kBoxCentre, true).size(),
+            all.Poses(OriginMethod::kBoxCentre, true).size());
 }
 
 // A box with a square footprint drives away from the camera, is hidden for 10 frames while it
@@ -474,6 +498,9 @@ TEST(ObjectTrackOptions, BadValuesAreRejected) {
   o = {};
   o.travel_heading_min_frames = 0;
   EXPECT_NE(o.Check(), "");
+  o = {};
+  o.min_segment_poses = 0;
+  EXPECT_NE(o.Check().find("min_segment_poses"), std::string::npos);
   ObjectTrackerOptions t;
   t.origin = "middle";
   EXPECT_NE(t.Check(), "");

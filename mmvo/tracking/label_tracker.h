@@ -69,10 +69,9 @@ struct LabelTrackerOptions {
   int scan_min_frames = 10;       // before one is that old: the oldest key frame, if at least this
                                   // old [frames]
   MotionScanOptions scan;         // slow and small movers over the long baseline (motion_scan.h)
-  int split_labels = 0;           // 1: a mover's points that lie apart from its main group and
+  int split_labels = 1;           // 1: a mover's points that lie apart from its main group and
                                   // move otherwise are a body of their own or static
-                                  // (DetachStrays); 0: off (see docs/tracking.md, the runner's
-                                  // far segments of sequence V)
+                                  // (DetachStrays); 0: off
   LabelSplitOptions split;        // what lies apart (label_split.h)
   double object_extent_m = 2.5;   // clusters smaller than this may be objects; the static
                                   // world is the widest cluster (extent: the diagonal of its
