@@ -623,6 +623,19 @@ Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
   return BuildPoses(method, online, nullptr);
 }
 
+bool ObjectTrack::TooShort(int segment) const {
+  int poses = 0;
+  for (const ObjectPose& p : poses_) poses += p.segment == segment;
+  return poses < options_.min_segment_poses;
+}
+
+int ObjectTrack::LastOutputSegment() const {
+  for (int s = int(segments_.size()) - 1; s >= 0; --s) {
+    if (!TooShort(s) && FinalShape(s, OriginMethod::kBoxCentre).points > 0) return s;
+  }
+  return -1;
+}
+
 ObjectShape ObjectTrack::OutputShape(int segment) const {
   std::vector<std::optional<ObjectShape>> recentred;
   BuildPoses(OriginMethod::kBoxCentre, false, &recentred);
@@ -633,12 +646,10 @@ ObjectShape ObjectTrack::OutputShape(int segment) const {
 Trajectory ObjectTrack::BuildPoses(OriginMethod method, bool online,
                                    std::vector<std::optional<ObjectShape>>* recentred) const {
   if (recentred) recentred->assign(segments_.size(), std::nullopt);
-  std::vector<int> segment_poses(segments_.size(), 0);
-  for (const ObjectPose& p : poses_) ++segment_poses[size_t(p.segment)];
   std::vector<std::optional<Pose3>> final_ref_from_object;
   for (size_t s = 0; s < segments_.size(); ++s) {
     const ObjectShape shape = FinalShape(int(s), method);
-    const bool too_short = !online && segment_poses[s] < options_.min_segment_poses;
+    const bool too_short = !online && TooShort(int(s));
     final_ref_from_object.push_back(
         shape.points > 0 && !too_short ? std::optional(shape.ref_from_object) : std::nullopt);
   }

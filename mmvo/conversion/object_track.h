@@ -142,6 +142,10 @@ class ObjectTrack {
   // The box of a segment as the offline box_centre output placed it: the final shape, or its
   // refit on the turned poses (face_heading_recentre), with extents along the body's axes.
   ObjectShape OutputShape(int segment) const;
+  // Whether the offline output leaves a segment out as too short (min_segment_poses).
+  bool TooShort(int segment) const;
+  // The newest segment the offline box_centre output keeps (-1: none).
+  int LastOutputSegment() const;
   // world_from_object per pose: with each pose's online origin, or with its segment's final one;
   // poses without one (a segment that kept no points; online, before the first) are left out.
   // A segment's body axes continue the orientation of the pose before it. With on_floor, the

@@ -338,6 +338,9 @@ TEST(ObjectTrack, OfflineASegmentShorterThanTheLeastIsLeftOut) {
   ASSERT_EQ(track.stats().segments, 2);
   const Trajectory offline = track.Poses(OriginMethod::kBoxCentre, false);
   ASSERT_EQ(offline.size(), 27u);
+  EXPECT_TRUE(track.TooShort(0));
+  EXPECT_FALSE(track.TooShort(1));
+  EXPECT_EQ(track.LastOutputSegment(), 1);
   EXPECT_NEAR(offline.front().time_s, track.poses()[20].time_s, 1e-9) << "the second segment's";
   options.min_segment_poses = 20;
   ObjectTrack all(StereoRig{}, options);

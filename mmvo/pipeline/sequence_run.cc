@@ -126,8 +126,9 @@ std::map<int, ObjectSummary> ObjectSummaries(const ObjectTracker& objects) {
   for (const auto& [label, track] : objects.tracks()) {
     ObjectSummary& o = out[label];
     o.stats = track->stats();
-    if (o.stats.segments > 0) {
-      o.box = track->OutputShape(o.stats.segments - 1);
+    // The box of the newest segment the output keeps (a short last one is left out).
+    if (const int segment = track->LastOutputSegment(); segment >= 0) {
+      o.box = track->OutputShape(segment);
     }
     for (bool on_floor : track->OnFloorSegments()) o.on_floor_segments += on_floor;
   }

@@ -235,7 +235,6 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
       labels[f] = votes[f].best;
     }
   }
-
   const std::vector<int> carried = labels;  // the labels the window's votes continue
   KeyframePoints points{
       correspondences, segmentation.labels, cluster_label, segmentation.motions, {}, {}, {}, {}};
