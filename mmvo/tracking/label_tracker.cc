@@ -438,20 +438,13 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
   // Features of this key frame that join `label`; the window's key frames learn it too (the
   // scan saw them move over the whole baseline).
   const auto join = [&](const std::vector<int>& members, int label) {
-    std::vector<int> in_frame(labels->size(), 0);
+    std::vector<int> now(labels->size(), LabelRegistry::kNoLabel);
     for (int i : members) {
       const int f = b.matches[i].to;
-      (*labels)[f] = label, (*verified)[f] = 1, in_frame[f] = 1;
+      (*labels)[f] = label, (*verified)[f] = 1, now[f] = label;
     }
-    for (size_t j = 0; j < window_matches.size(); ++j) {
-      for (const FeatureMatch& m : window_matches[j]) {
-        int& old = history_[j].labels[m.from];
-        if (in_frame[m.to] && old == LabelRegistry::kStatic) {
-          old = label;
-          history_[j].verified[m.from] = 1;
-        }
-      }
-    }
+    LearnInWindow(window_matches, now, *verified,
+                  [](int old, int) { return old == LabelRegistry::kStatic; });
   };
   std::map<int, Pose3> motions = b.mover_motions;  // per mover label over the baseline
   for (const ScannedMover& mover : scanned) {
@@ -543,22 +536,15 @@ void LabelTracker::DetachStrays(const StereoFrame& frame, const std::vector<int>
     }
   }
   // The window's key frames learn it too: their votes would bring the old label back.
-  for (size_t j = 0; j < window_matches.size(); ++j) {
-    for (const FeatureMatch& m : window_matches[j]) {
-      int& old = history_[j].labels[m.from];
-      if (now[m.to] == LabelRegistry::kNoLabel) continue;
-      if (old == was[m.to] || old == LabelRegistry::kStatic) {
-        old = now[m.to];
-        history_[j].verified[m.from] = (*verified)[m.to];
-      }
-    }
-  }
+  LearnInWindow(window_matches, now, *verified, [&](int old, int feature) {
+    return old == was[feature] || old == LabelRegistry::kStatic;
+  });
 }
 
 void LabelTracker::ShedStaticPoints(const LongBaseline& b,
                                     const std::vector<std::vector<FeatureMatch>>& window_matches,
                                     std::vector<int>* labels, std::vector<uint8_t>* verified) {
-  std::vector<uint8_t> shed(labels->size(), 0);
+  std::vector<int> now(labels->size(), LabelRegistry::kNoLabel);  // static where shed
   for (const auto& [label, motion] : b.mover_motions) {
     if (!registry_.IsLive(label) || registry_.IsCandidate(label)) continue;
     std::vector<int> members;
@@ -567,16 +553,24 @@ void LabelTracker::ShedStaticPoints(const LongBaseline& b,
     }
     for (int i : ShedStatic(b.correspondences, members, motion, b.static_motion, options_.scan)) {
       const int f = b.matches[i].to;
-      (*labels)[f] = LabelRegistry::kStatic, (*verified)[f] = 1, shed[f] = 1;
+      (*labels)[f] = LabelRegistry::kStatic, (*verified)[f] = 1, now[f] = LabelRegistry::kStatic;
     }
   }
   // The window's key frames learn it too: their votes for the mover would bring it back.
+  LearnInWindow(window_matches, now, *verified,
+                [](int old, int) { return old > LabelRegistry::kStatic; });
+}
+
+void LabelTracker::LearnInWindow(const std::vector<std::vector<FeatureMatch>>& window_matches,
+                                 const std::vector<int>& now, const std::vector<uint8_t>& verified,
+                                 const std::function<bool(int old, int feature)>& replaces) {
   for (size_t j = 0; j < window_matches.size(); ++j) {
     for (const FeatureMatch& m : window_matches[j]) {
+      if (now[m.to] == LabelRegistry::kNoLabel) continue;
       int& old = history_[j].labels[m.from];
-      if (shed[m.to] && old > LabelRegistry::kStatic) {
-        old = LabelRegistry::kStatic;
-        history_[j].verified[m.from] = 1;
+      if (replaces(old, m.to)) {
+        old = now[m.to];
+        history_[j].verified[m.from] = verified[m.to];
       }
     }
   }

@@ -178,6 +178,12 @@ class LabelTracker {
                     const LongBaseline& baseline,
                     const std::vector<std::vector<FeatureMatch>>& window_matches,
                     std::vector<int>* labels, std::vector<uint8_t>* verified);
+  // The window's key frames learn the labels this key frame gave anew (`now`, per feature; -1:
+  // none) with their `verified` flags, where a key frame's label `old` of the feature's match
+  // `replaces` says so: their votes would otherwise bring the old label back.
+  void LearnInWindow(const std::vector<std::vector<FeatureMatch>>& window_matches,
+                     const std::vector<int>& now, const std::vector<uint8_t>& verified,
+                     const std::function<bool(int old, int feature)>& replaces);
   void ScanStatic(const StereoFrame& frame, const LongBaseline& baseline,
                   const std::vector<std::vector<FeatureMatch>>& window_matches,
                   std::vector<int>* labels, std::vector<uint8_t>* verified);
