@@ -113,7 +113,7 @@ TEST(EvalEndToEnd, WithoutLabelsTheSegmentationIsNotEvaluated) {
   EXPECT_EQ(page.find("<figure>"), std::string::npos) << "no labelled images without labels";
   const nlohmann::json j = nlohmann::json::parse(Slurp(report / "eval.json"));
   for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
-                          "features", "frames_to_detect"}) {
+                          "features", "frames_to_detect", "frames_to_detect_from_visible"}) {
     EXPECT_TRUE(j["segmentation"][key].is_null()) << key;
   }
   EXPECT_EQ(j["segmentation"]["not_evaluated"], "no labels/");

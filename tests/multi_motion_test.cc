@@ -20,8 +20,8 @@ struct Bounds {
   double max_misclassification = 0.03;
   int max_id_switches = 0;
   int max_false_objects = 0;
-  // Frames from the mover's first visibility to its first label (it may stand still in view
-  // before it moves; the scenario's script says for how long).
+  // Frames from when the mover's motion shows in the images (it may stand still in view
+  // before it moves; docs/metrics.md) to its first label.
   int max_frames_to_detect = 30;
 };
 
@@ -48,7 +48,7 @@ void ExpectWithinBounds(const Evaluation& e, const Bounds& b) {
   for (const auto& [mover, frames] : s.frames_to_detect) {
     EXPECT_GE(frames, 0) << "mover " << mover << " never detected";
     EXPECT_LE(frames, b.max_frames_to_detect)
-        << "mover " << mover << " detected " << frames << " frames after it came into view, "
+        << "mover " << mover << " detected " << frames << " frames after its motion showed, "
         << frames - b.max_frames_to_detect << " more than the bound " << b.max_frames_to_detect;
   }
 }
@@ -103,12 +103,12 @@ void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
 // regression, and move towards the acceptance as the method improves. The runner's rotation was
 // set by the quarter turn its axes were continued by across its gap (85 deg, and 31 deg since
 // the gap turn); since its path gives its first seconds their heading, 14.6 deg. The runner is
-// detected after 126 frames (issue 15's bound is 30: it recedes along the optical axis until frame
-// 75, docs/tracking.md); the detection bound here guards that figure too.
+// detected 62 frames after its motion shows, at frame 64 as it turns its first corner (issue
+// 15's bound is 30; docs/tracking.md); the detection bound here guards that figure too.
 TEST(Gate, ObjectsOfSequenceFive) {
   const Evaluation e = SimulateRunEvaluate("scenarios/paper/seq5_forward_back_two_boxes.yaml", 300);
   Bounds b;
-  b.max_frames_to_detect = 150;
+  b.max_frames_to_detect = 70;
   ExpectWithinBounds(e, b);
   ObjectBounds spinner;
   spinner.max_offset_position_m = 0.06;

@@ -1,9 +1,12 @@
 #include "mmvo/eval/evaluate.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "mmvo/eval/apparent_motion.h"
 #include "mmvo/io/check_options.h"
 #include "mmvo/io/estimate_folder.h"
 #include "mmvo/io/frame_files.h"
@@ -38,6 +41,49 @@ std::map<int, Trajectory> TruthObjects(const fs::path& dataset) {
     objects[std::stoi(entry.path().stem().string())] = ReadTum(entry.path());
   }
   return objects;
+}
+
+// Each mover's box size from gt/objects.yaml (docs/formats.md); none when the file is missing.
+std::map<int, Vec3> TruthSizes(const fs::path& dataset) {
+  std::map<int, Vec3> sizes;
+  const fs::path path = dataset / "gt" / "objects.yaml";
+  if (!fs::exists(path)) return sizes;
+  try {
+    const YAML::Node objects = YAML::LoadFile(path.string())["objects"];
+    for (const YAML::Node& object : objects) {
+      const YAML::Node size = object["size"];
+      if (!size.IsSequence() || size.size() != 3) {
+        throw InputError(path.string() + ":" + std::to_string(object.Mark().line + 1) +
+                         ": a mover's size must be 3 numbers [m]");
+      }
+      sizes[object["id"].as<int>()] =
+          Vec3(size[0].as<double>(), size[1].as<double>(), size[2].as<double>());
+    }
+  } catch (const YAML::Exception& error) {
+    throw InputError(path.string() + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
+  }
+  return sizes;
+}
+
+// Marks in each frame the movers whose motion shows in the images (apparent_motion.h), from the
+// ground truth of the robot and the movers, their boxes and the dataset's calib.txt. Without a
+// calib.txt no mover is marked: detection then counts from first visibility.
+void MarkMoving(const fs::path& dataset, const Trajectory& truth,
+                const std::map<int, Trajectory>& objects, const ApparentMotionOptions& options,
+                std::vector<LabelledFrame>* frames) {
+  const fs::path calib = dataset / "calib.txt";
+  if (frames->empty() || !fs::exists(calib)) return;
+  const StereoRig rig = ReadKittiCalib(calib, 0, 0);  // the image size is not needed here
+  const std::map<int, Vec3> sizes = TruthSizes(dataset);
+  for (const auto& [id, trajectory] : objects) {
+    const auto size = sizes.find(id);
+    const std::vector<double> motion_px =
+        ApparentMotionPx(truth, trajectory, size != sizes.end() ? size->second : Vec3::Zero(), rig,
+                         options.window_s);
+    for (LabelledFrame& f : *frames) {
+      if (motion_px[f.frame] >= options.min_px) f.moving.insert(id);
+    }
+  }
 }
 
 fs::path InstancePath(const fs::path& dataset, int frame) {
@@ -85,7 +131,9 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
   }
   e.frames = int(truth.size());
   e.robot = EvaluateTrajectory(truth, folder.cam0, options.match);
-  const std::vector<LabelledFrame> frames = ReadFrames(dataset, estimate, truth, e);
+  std::vector<LabelledFrame> frames = ReadFrames(dataset, estimate, truth, e);
+  const std::map<int, Trajectory> objects = TruthObjects(dataset);
+  MarkMoving(dataset, truth, objects, options.detect, &frames);
   e.segmentation_not_evaluated = NotEvaluatedBecause(frames, estimate, e.frames_with_labels);
   std::map<int, int> label_of_mover;  // no label for any mover without a segmentation
   if (e.segmentation_not_evaluated.empty()) {
@@ -100,7 +148,7 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
       }
     }
   }
-  for (const auto& [id, trajectory] : TruthObjects(dataset)) {
+  for (const auto& [id, trajectory] : objects) {
     ObjectEvaluation object;
     object.gt_id = id;
     std::vector<double> visible;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mmvo/eval/apparent_motion.h"
 #include "mmvo/eval/object_metrics.h"
 #include "mmvo/eval/robot_metrics.h"
 #include "mmvo/eval/segmentation_metrics.h"
@@ -19,7 +20,12 @@ namespace mmvo {
 struct EvaluationOptions {
   MatchOptions match;               // time association of estimate and ground truth
   std::string objects = "objects";  // the estimate's folder of object trajectories
-  std::string Check() const { return match.Check(); }
+  ApparentMotionOptions detect;     // when a mover's motion shows: frames_to_detect counts
+                                    // from then
+  std::string Check() const {
+    const std::string m = match.Check();
+    return m.empty() ? detect.Check() : m;
+  }
 };
 
 struct ObjectEvaluation {

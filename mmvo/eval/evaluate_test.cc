@@ -103,7 +103,7 @@ TEST(Evaluate, EstimateWithoutLabelsIsNotEvaluatedNeverPerfect) {
   // JSON: every segmentation key is there, with null figures.
   const nlohmann::json j = nlohmann::json::parse(e.Json());
   for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
-                          "features", "frames_to_detect"}) {
+                          "features", "frames_to_detect", "frames_to_detect_from_visible"}) {
     ASSERT_TRUE(j["segmentation"].contains(key)) << key;
     EXPECT_TRUE(j["segmentation"][key].is_null()) << key << ": " << j["segmentation"][key];
   }
@@ -152,6 +152,73 @@ TEST(Evaluate, EstimateWithLabelsHasItsFigures) {
   EXPECT_EQ(j["segmentation"]["features"], 200);
   EXPECT_EQ(j["segmentation"]["frames_to_detect"]["5"], 1);
   EXPECT_TRUE(j["segmentation"]["not_evaluated"].is_null());
+}
+
+// A camera at rest (its optical frame the world's) and mover 5 in view 7 m ahead: still until
+// frame 50, then across at 0.9 m/s (1.5 px a frame); its features labelled from frame 60.
+Folders MakeStartingMover(const std::string& name) {
+  const fs::path root = fs::temp_directory_path() / name;
+  fs::remove_all(root);
+  Folders f{root / "dataset", root / "estimate"};
+  for (const fs::path& p :
+       {f.dataset / "gt" / "instance_0", f.dataset / "gt" / "objects", f.estimate / "labels"}) {
+    fs::create_directories(p);
+  }
+  Image16 instance(40, 30, 0);
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 20; x < 40; ++x) instance.at(x, y) = 5;
+  }
+  Trajectory camera, mover;
+  for (int i = 0; i < 100; ++i) {
+    const double t = i / 30.0;
+    camera.push_back({t, Pose3::Identity()});
+    mover.push_back(
+        {t, MakePose(Mat3::Identity(), Vec3(0.9 * std::max(0.0, t - 50 / 30.0), 0, 7))});
+    WritePng(f.dataset / "gt" / "instance_0" / FrameFileName(i, ".png"), instance);
+    WriteLabels(LabelPath(f.estimate, i), {{10.5, 15.5, 0}, {30.5, 15.5, i >= 60 ? 3 : 0}});
+  }
+  WriteTum(f.dataset / "gt" / "cam0.tum", camera);
+  WriteTum(f.estimate / "cam0.tum", camera);
+  WriteTum(f.dataset / "gt" / "objects" / "5.tum", mover);
+  std::ofstream(f.dataset / "gt" / "objects.yaml")
+      << "objects:\n  - id: 5\n    name: box\n    size: [0.6, 0.6, 1]\n";
+  return f;
+}
+
+void WriteCalib(const fs::path& dataset) {
+  std::ofstream(dataset / "calib.txt") << "P0: 350 0 335.5 0 0 350 187.5 0 0 0 1 0\n"
+                                          "P1: 350 0 335.5 -42 0 350 187.5 0 0 0 1 0\n";
+}
+
+TEST(Evaluate, DetectionCountsFromWhenTheMoversMotionShows) {
+  const Folders f = MakeStartingMover("mmvo_eval_starting_mover");
+  // Without calib.txt the judge cannot tell when the motion shows: from first visibility.
+  EXPECT_EQ(Evaluate(f.dataset, f.estimate).segmentation->frames_to_detect.at(5), 60);
+  WriteCalib(f.dataset);
+  const Evaluation e = Evaluate(f.dataset, f.estimate);
+  EXPECT_EQ(e.segmentation->frames_to_detect.at(5), 9) << "its motion shows at frame 51";
+  EXPECT_EQ(e.segmentation->frames_to_detect_from_visible.at(5), 60);
+  const nlohmann::json j = nlohmann::json::parse(e.Json());
+  EXPECT_EQ(j["segmentation"]["frames_to_detect"]["5"], 9);
+  EXPECT_EQ(j["segmentation"]["frames_to_detect_from_visible"]["5"], 60);
+  // A looser judge: 10 px in 0.5 s shows at frame 57.
+  EvaluationOptions loose;
+  loose.detect.min_px = 10;
+  EXPECT_EQ(Evaluate(f.dataset, f.estimate, loose).segmentation->frames_to_detect.at(5), 3);
+}
+
+TEST(Evaluate, AMalformedObjectsYamlIsNamed) {
+  const Folders f = MakeStartingMover("mmvo_eval_bad_objects_yaml");
+  WriteCalib(f.dataset);
+  std::ofstream(f.dataset / "gt" / "objects.yaml") << "objects:\n  - id: 5\n    size: [0.6]\n";
+  try {
+    Evaluate(f.dataset, f.estimate);
+    ADD_FAILURE() << "no error for a size of one number";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("objects.yaml:2: a mover's size must be 3 numbers"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(Evaluate, CombinedTableSaysWhichRunsHaveNoSegmentation) {

@@ -174,8 +174,9 @@ std::string Evaluation::Json() const {
   nlohmann::json& s = j["segmentation"];
   if (!segmentation) {
     // The same keys, null: no figure rather than a perfect one.
-    for (const char* key : {"misclassification", "id_switches", "false_objects", "missed_objects",
-                            "features", "unlabelled_share", "frames_to_detect"}) {
+    for (const char* key :
+         {"misclassification", "id_switches", "false_objects", "missed_objects", "features",
+          "unlabelled_share", "frames_to_detect", "frames_to_detect_from_visible"}) {
       s[key] = nullptr;
     }
     s["not_evaluated"] = segmentation_not_evaluated;
@@ -187,10 +188,12 @@ std::string Evaluation::Json() const {
   s["missed_objects"] = segmentation->missed_objects;
   s["features"] = segmentation->features;
   s["unlabelled_share"] = segmentation->UnlabelledShare();
-  nlohmann::json& detect = s["frames_to_detect"];
-  detect = nlohmann::json::object();
-  for (const auto& [id, frames_to] : segmentation->frames_to_detect) {
-    detect[std::to_string(id)] = frames_to;
+  for (const auto& [key, counts] :
+       {std::pair{"frames_to_detect", &segmentation->frames_to_detect},
+        std::pair{"frames_to_detect_from_visible", &segmentation->frames_to_detect_from_visible}}) {
+    nlohmann::json& detect = s[key];
+    detect = nlohmann::json::object();
+    for (const auto& [id, frames_to] : *counts) detect[std::to_string(id)] = frames_to;
   }
   s["not_evaluated"] = nullptr;
   return j.dump(2) + "\n";

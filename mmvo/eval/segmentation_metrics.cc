@@ -81,13 +81,16 @@ SegmentationMetrics EvaluateSegmentation(const std::vector<LabelledFrame>& frame
   Cooccurrence sequence;
   std::set<int> movers_in_features;
   int misclassified = 0;
-  std::map<int, int> last_label, first_visible;
+  std::map<int, int> last_label, first_visible, first_moving, detected_at;
   for (const LabelledFrame& f : frames) {
     sequence.Add(f.labels, f.instances);
     for (int id : f.instances) {
       if (id != 0) movers_in_features.insert(id);
     }
-    for (int id : f.visible) first_visible.emplace(id, f.frame);
+    for (int id : f.visible) {
+      first_visible.emplace(id, f.frame);
+      if (f.moving.count(id)) first_moving.emplace(id, f.frame);
+    }
     Cooccurrence here;
     here.Add(f.labels, f.instances);
     const std::map<int, int> match = here.Match();
@@ -105,9 +108,7 @@ SegmentationMetrics EvaluateSegmentation(const std::vector<LabelledFrame>& frame
       const auto previous = last_label.find(id);
       if (previous != last_label.end() && previous->second != label) ++m.id_switches;
       last_label[id] = label;
-      if (!m.frames_to_detect.count(id) && first_visible.count(id)) {
-        m.frames_to_detect[id] = f.frame - first_visible[id];
-      }
+      detected_at.emplace(id, f.frame);
     }
   }
   m.misclassification = m.features > 0 ? double(misclassified) / m.features : 0;
@@ -124,7 +125,17 @@ SegmentationMetrics EvaluateSegmentation(const std::vector<LabelledFrame>& frame
   for (int id : movers_in_features) {
     if (!matched_movers.count(id)) ++m.missed_objects;
   }
-  for (const auto& [id, frame] : first_visible) m.frames_to_detect.emplace(id, -1);
+  for (const auto& [id, visible_from] : first_visible) {
+    const auto detected = detected_at.find(id);
+    if (detected == detected_at.end()) {
+      m.frames_to_detect[id] = m.frames_to_detect_from_visible[id] = -1;
+      continue;
+    }
+    const auto moving = first_moving.find(id);
+    const int from = moving != first_moving.end() ? moving->second : visible_from;
+    m.frames_to_detect[id] = std::max(0, detected->second - from);
+    m.frames_to_detect_from_visible[id] = std::max(0, detected->second - visible_from);
+  }
   return m;
 }
 

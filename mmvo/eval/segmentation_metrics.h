@@ -18,6 +18,9 @@ struct LabelledFrame {
   std::vector<int> labels;
   std::vector<int> instances;
   std::set<int> visible;
+  std::set<int> moving;         // movers whose motion shows in the images (ApparentMotionPx, judged
+                                // by the caller): frames_to_detect counts from the first frame a
+                                // mover is both visible and moving
   std::vector<int> unlabelled;  // instances under the features left without a label (-1)
 };
 
@@ -39,9 +42,13 @@ struct SegmentationMetrics {
   // whose (label, instance) is not a matched pair, over all features of the sequence.
   double misclassification = 0;
   int id_switches = 0;  // CLEAR-MOT: a mover's per-frame label differs from its last one
-  // Per mover: frames from first visibility to the first frame a non-zero label is matched to
-  // it (-1 = never detected).
+  // Per mover: frames from the first frame it is visible while its motion shows (`moving`) to
+  // the first frame a non-zero label is matched to it; 0 when a label was matched earlier (a
+  // mover known by its look); from its first visibility when its motion never shows while it
+  // is visible; -1 = never detected.
   std::map<int, int> frames_to_detect;
+  // The same from its first visibility, moving or not.
+  std::map<int, int> frames_to_detect_from_visible;
   int features = 0;    // features evaluated (with a label)
   int unlabelled = 0;  // features left without a label (-1), off instance boundaries
   double UnlabelledShare() const {

@@ -71,6 +71,33 @@ TEST(Segmentation, FramesToDetectCountFromFirstVisibility) {
   EXPECT_EQ(m.frames_to_detect.at(2), 0);
 }
 
+TEST(Segmentation, FramesToDetectCountFromWhenTheMotionShows) {
+  std::vector<LabelledFrame> frames = Frames(kRename);
+  for (int f = 0; f < 20; ++f) {
+    if (f >= 6) frames[f].moving = {1};  // mover 1 visible from frame 0, its motion shows at 6
+    if (f >= 2) frames[f].moving.insert(2);
+    if (f < 10) {  // mover 1 labelled static until frame 10
+      for (size_t k = 60; k < 85; ++k) frames[f].labels[k] = 5;
+    }
+  }
+  const SegmentationMetrics m = EvaluateSegmentation(frames);
+  EXPECT_EQ(m.frames_to_detect.at(1), 4);
+  EXPECT_EQ(m.frames_to_detect_from_visible.at(1), 10);
+  EXPECT_EQ(m.frames_to_detect.at(2), 0) << "labelled before its motion showed: no delay";
+  EXPECT_EQ(m.frames_to_detect_from_visible.at(2), 0);
+}
+
+TEST(Segmentation, AMoverNeverDetectedIsMinusOneBothWays) {
+  std::vector<LabelledFrame> frames = Frames(kRename);
+  for (auto& f : frames) {
+    f.moving = {1, 2};
+    for (size_t k = 60; k < 85; ++k) f.labels[k] = 5;
+  }
+  const SegmentationMetrics m = EvaluateSegmentation(frames);
+  EXPECT_EQ(m.frames_to_detect.at(1), -1);
+  EXPECT_EQ(m.frames_to_detect_from_visible.at(1), -1);
+}
+
 TEST(Segmentation, BoundaryFeaturesAreLeftOut) {
   Image16 instance(10, 10, 0);
   for (int y = 0; y < 10; ++y) {

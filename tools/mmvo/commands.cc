@@ -55,6 +55,7 @@ struct EvalFlags {
   std::string json;
   std::string report;
   std::string objects = "objects";
+  mmvo::ApparentMotionOptions detect;
   std::vector<std::string> table;
   std::vector<std::string> paper;
   std::string markdown;
@@ -118,6 +119,7 @@ int RunEval(const EvalFlags& f) {
   }
   mmvo::EvaluationOptions options;
   options.objects = f.objects;
+  options.detect = f.detect;
   const mmvo::Evaluation evaluation = mmvo::Evaluate(f.dataset, f.estimate, options);
   std::printf("%s", evaluation.Table().c_str());
   if (!f.json.empty()) mmvo::WriteTextFile(f.json, evaluation.Json());
@@ -271,6 +273,14 @@ void CommandTable::AddEval(CLI::App& app) {
   cmd->add_option("--objects", f.objects,
                   "the estimate's folder of object trajectories to judge, e.g.\n"
                   "object_variants/surface_centroid_online (default: objects)")
+      ->capture_default_str();
+  cmd->add_option("--detect-window-s", f.detect.window_s,
+                  "frames_to_detect counts from the first frame a mover is visible and its\n"
+                  "motion over this many seconds moved a corner of its box in the images by\n"
+                  "--detect-min-px (docs/metrics.md) [s]")
+      ->capture_default_str();
+  cmd->add_option("--detect-min-px", f.detect.min_px,
+                  "see --detect-window-s: the least change in u, v or disparity [px]")
       ->capture_default_str();
   runners_.emplace_back(cmd, [&f] { return RunEval(f); });
 }

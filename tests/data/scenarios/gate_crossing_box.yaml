@@ -36,7 +36,8 @@ movers:
     script: {type: path, start_s: 1.0, speed_mps: 0.7, waypoints: [[4.5, 2.0], [4.5, -2.0]]}
 # The gate (ctest scenario_gate_crossing_box, label gate): the multi-motion acceptance on the
 # whole run. The box is in view from frame 0, stands still for 1 s (30 frames), then crosses:
-# labelled within 30 frames of starting to move, one label all the way.
+# labelled within 30 frames of starting to move (frames_to_detect counts from when its motion
+# shows in the images, docs/metrics.md), one label all the way.
 expect:
   mode: multi
   bounds:
@@ -47,4 +48,4 @@ expect:
     - {metric: segmentation.missed_objects, max: 0}
     - {metric: segmentation.false_objects, max: 0}
     - {metric: segmentation.id_switches, max: 0}
-    - {metric: segmentation.frames_to_detect.1, min: 0, max: 60}
+    - {metric: segmentation.frames_to_detect.1, min: 0, max: 30}
