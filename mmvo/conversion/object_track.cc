@@ -297,7 +297,10 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       anchored_ = false;
       return false;
     }
-    if (segments_.empty() || (!anchored_ && failed_attempts_ >= options_.relocalise_attempts)) {
+    // A segment too short to be kept offline is too short to be found again by: its map rests
+    // on a few frames' points.
+    if (segments_.empty() ||
+        (!anchored_ && (failed_attempts_ >= options_.relocalise_attempts || LastSegmentShort()))) {
       StartSegment(floor_in_cam);
     }
     StereoOdometry& odometry = *segments_.back().odometry;
@@ -621,6 +624,11 @@ std::vector<bool> ObjectTrack::OnFloorSegments() const {
 
 Trajectory ObjectTrack::Poses(OriginMethod method, bool online) const {
   return BuildPoses(method, online, nullptr);
+}
+
+bool ObjectTrack::LastSegmentShort() const {
+  const Segment& last = segments_.back();
+  return last.first_pose >= 0 && int(poses_.size()) - last.first_pose < options_.min_segment_poses;
 }
 
 bool ObjectTrack::TooShort(int segment) const {

@@ -173,6 +173,8 @@ class ObjectTrack {
     ObjectShape online[2];  // per OriginMethod, from the points of the last key frame
   };
   void StartSegment(const std::optional<GroundPlane>& floor_in_cam);
+  // Whether the current segment has fewer poses than min_segment_poses.
+  bool LastSegmentShort() const;
   // The camera pose against the segment's points, from the frame's features of the body.
   std::optional<Pose3> Relocalise(const StereoFrame& frame, const std::vector<uint8_t>& usable);
   // Clears the usable flags of the features too far from the body (gate_margin_m); returns

@@ -267,9 +267,26 @@ TEST(DistanceBeyondBody, TheDepthMaySlideAlongTheRayOnly) {
   EXPECT_GT(DistanceBeyondBody(across, 0.3, centre, 0.5), 0.9);
 }
 
-TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
+// A box tracked for 30 frames, hidden for 15 (behind something for half a second), then back
+// for 35 frames; each track of `tracks` is given every frame. The frames the first one posed.
+std::vector<int> TrackThroughAGap(const std::vector<ObjectTrack*>& tracks) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  std::vector<int> with_pose;
+  for (int i = 0; i < 80; ++i) {
+    const bool hidden = i >= 30 && i < 45;
+    const Scene s = Observe(corridor, boxes, {0.0}, i, hidden ? std::set<int>{1} : std::set<int>{});
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    for (ObjectTrack* track : tracks) {
+      const bool posed = track->Track(s.frame, usable, CameraPose(i), FloorInCam(i));
+      if (posed && track == tracks.front()) with_pose.push_back(i);
+    }
+  }
+  return with_pose;
+}
+
+TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   // The odometry's chain across the gap, exact: without the faces' heading, whose few points
   // per frame give headings to a tenth of a degree (checked below).
   ObjectTrackOptions options;
@@ -277,15 +294,7 @@ TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   ObjectTrack track(StereoRig{}, options);
   ObjectTrackOptions with_faces;
   ObjectTrack faces_track(StereoRig{}, with_faces);
-  std::vector<int> with_pose;
-  for (int i = 0; i < 80; ++i) {
-    const bool hidden = i >= 30 && i < 45;  // behind something for half a second
-    const Scene s = Observe(corridor, boxes, {0.0}, i, hidden ? std::set<int>{1} : std::set<int>{});
-    std::vector<uint8_t> usable(s.labels.size());
-    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
-    if (track.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) with_pose.push_back(i);
-    faces_track.Track(s.frame, usable, CameraPose(i), FloorInCam(i));
-  }
+  const std::vector<int> with_pose = TrackThroughAGap({&track, &faces_track});
   EXPECT_EQ(track.stats().gaps, 15);
   EXPECT_EQ(track.stats().relocalisations, 1);
   EXPECT_EQ(track.stats().segments, 1) << "found again, not started over";
@@ -301,6 +310,16 @@ TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
       WorstError(faces_track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
   EXPECT_LT(faces_position, 0.02);
   EXPECT_LT(faces_rotation, 0.3 * M_PI / 180) << "the heading's floor sigma";
+}
+
+TEST(ObjectTrack, ASegmentTooShortToKeepIsNotFoundAgainByItsFewPoints) {
+  ObjectTrackOptions options;
+  options.min_segment_poses = 31;  // the 30 poses before the gap are too few to keep
+  ObjectTrack track(StereoRig{}, options);
+  EXPECT_EQ(TrackThroughAGap({&track}).size(), 65u);
+  EXPECT_EQ(track.stats().relocalisations, 0);
+  EXPECT_EQ(track.stats().segments, 2) << "started over at once, without failed attempts";
+  EXPECT_EQ(track.stats().gaps, 15);
 }
 
 // A box tracked for 20 frames, hidden for 10, then back with new looks for 30 frames.
@@ -332,23 +351,26 @@ TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
 TEST(ObjectTrack, OfflineASegmentShorterThanTheLeastIsLeftOut) {
   ObjectTrackOptions options;
   options.relocalise_attempts = 3;
-  options.min_segment_poses = 21;  // the first segment has 20 poses, the second 27
+  // The first segment has 20 poses, too few: the second starts as the box comes back, without
+  // the failed attempts to find it again by the first one's points, and has 30.
+  options.min_segment_poses = 21;
   ObjectTrack track(StereoRig{}, options);
   TrackHiddenThenNewLooks(track);
   ASSERT_EQ(track.stats().segments, 2);
   const Trajectory offline = track.Poses(OriginMethod::kBoxCentre, false);
-  ASSERT_EQ(offline.size(), 27u);
+  ASSERT_EQ(offline.size(), 30u);
   EXPECT_TRUE(track.TooShort(0));
   EXPECT_FALSE(track.TooShort(1));
   EXPECT_EQ(track.LastOutputSegment(), 1);
   EXPECT_NEAR(offline.front().time_s, track.poses()[20].time_s, 1e-9) << "the second segment's";
-  options.min_segment_poses = 20;
+  options.min_segment_poses = 20;  // 20 and 27 (after three failed attempts) are kept
   ObjectTrack all(StereoRig{}, options);
   TrackHiddenThenNewLooks(all);
   EXPECT_EQ(all.Poses(OriginMethod::kBoxCentre, false).size(), 47u);
-  // Online, a segment's length is not known while it runs: all are kept.
-  EXPECT_EQ(track.Poses(OriginMethod::kBoxCentre, true).size(),
-            all.Poses(OriginMethod::kBoxCentre, true).size());
+  // Online, a segment's length is not known while it runs: the first one's poses are kept.
+  const Trajectory online = track.Poses(OriginMethod::kBoxCentre, true);
+  EXPECT_GT(online.size(), offline.size());
+  EXPECT_LT(online.front().time_s, track.poses()[20].time_s);
 }
 
 // A box with a square footprint drives away from the camera, is hidden for 10 frames while it
