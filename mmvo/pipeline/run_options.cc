@@ -193,6 +193,8 @@ FieldList Fields(RunOptions& o) {
       {"tracking.scan.grow_margin_chi2", &t.scan.grow_margin_chi2},
       {"tracking.scan.shed_margin_chi2", &t.scan.shed_margin_chi2},
       {"tracking.split_labels", &t.split_labels},
+      {"tracking.rescan_confirms", &t.rescan_confirms},
+      {"tracking.rescan_min_share", &t.rescan_min_share},
       {"tracking.split.link_m", &t.split.link_m},
       {"tracking.split.link_per_m", &t.split.link_per_m},
       {"tracking.split.min_points", &t.split.min_points},

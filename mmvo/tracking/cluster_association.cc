@@ -106,4 +106,18 @@ int StaticCluster(const std::vector<double>& extents,
   return best;
 }
 
+int CarriedCandidate(const std::vector<int>& features, const std::vector<int>& carried,
+                     const std::vector<int>& candidates, double min_share) {
+  std::map<int, int> count;
+  for (int f : features) {
+    const int label = carried.at(size_t(f));
+    if (std::find(candidates.begin(), candidates.end(), label) != candidates.end()) ++count[label];
+  }
+  int best = -1, most = 0;
+  for (const auto& [label, n] : count) {
+    if (n > most) best = label, most = n;
+  }
+  return best >= 0 && most >= min_share * double(features.size()) ? best : -1;
+}
+
 }  // namespace mmvo

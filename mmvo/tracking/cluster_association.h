@@ -47,6 +47,13 @@ std::vector<ClusterLabel> AssociateClusters(const std::vector<ClusterEvidence>& 
                                             const std::function<bool(int, int)>& same_motion,
                                             const ClusterAssociationOptions& options);
 
+// The label of `candidates` that the most of `features` carried (`carried`: per feature of the
+// key frame, the label its window vote continues), if at least `min_share` of them carried it;
+// -1 if none. Ties go to the lower label. A group the motion scan finds again where a candidate
+// was (the candidate's points, given back when the key frame did not confirm it) continues it.
+int CarriedCandidate(const std::vector<int>& features, const std::vector<int>& carried,
+                     const std::vector<int>& candidates, double min_share);
+
 // The static world among clusters without history: the widest one (a background spans the
 // corridor, a box, however near and however many of the points it holds, is a metre or two),
 // ties to the larger cluster. `extents`: per cluster, the size of its points [m].

@@ -98,5 +98,19 @@ TEST(StaticCluster, TheWidestClusterNotTheLargest) {
   EXPECT_THROW(StaticCluster({1}, clusters), std::invalid_argument);
 }
 
+TEST(CarriedCandidate, TheCandidateMostOfTheGroupCarried) {
+  // Features 0-9 of a key frame; what their window votes continue: static (0), candidates 4
+  // and 7, a confirmed mover 2, none (-1).
+  const std::vector<int> carried = {0, 4, 4, 4, 7, 7, 2, 2, 2, -1};
+  // Of the group 1-6, three carried candidate 4 and two candidate 7: 4, with half of the group.
+  EXPECT_EQ(CarriedCandidate({1, 2, 3, 4, 5, 6}, carried, {4, 7}, 0.33), 4);
+  EXPECT_EQ(CarriedCandidate({1, 2, 3, 4, 5, 6}, carried, {4, 7}, 0.6), -1) << "3 of 6 < 60 %";
+  // Mover 2 is no candidate: its features do not count.
+  EXPECT_EQ(CarriedCandidate({0, 6, 7, 8, 9}, carried, {4, 7}, 0.1), -1);
+  EXPECT_EQ(CarriedCandidate({3, 4}, carried, {4, 7}, 0.5), 4) << "a tie goes to the lower";
+  EXPECT_EQ(CarriedCandidate({}, carried, {4}, 0.33), -1);
+  EXPECT_THROW(CarriedCandidate({10}, carried, {4}, 0.33), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace mmvo

@@ -136,6 +136,8 @@ std::string LabelTrackerOptions::Check() const {
   if (retire_after_keyframes < 1) return "retire_after_keyframes must be >= 1";
   if (!(ground_band_m >= 0)) return "ground_band_m must be >= 0";
   if (split_labels != 0 && split_labels != 1) return "split_labels must be 0 or 1";
+  if (rescan_confirms != 0 && rescan_confirms != 1) return "rescan_confirms must be 0 or 1";
+  if (!(rescan_min_share > 0 && rescan_min_share <= 1)) return "rescan_min_share must be in (0, 1]";
   return "";
 }
 
@@ -259,9 +261,10 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
     labels[matches[i].to] = resolved.labels[i];
     verified[matches[i].to] = resolved.verified[i];
   }
-  ConfirmOrReject(matches, points, resolved, &labels);
+  std::vector<int> unconfirmed = ConfirmOrReject(matches, points, resolved, &labels);
   DetachStrays(frame, carried, baseline, window_matches, &labels, &verified);
-  ScanStatic(frame, baseline, window_matches, &labels, &verified);
+  ScanStatic(frame, baseline, window_matches, carried, &unconfirmed, &labels, &verified);
+  for (int label : unconfirmed) registry_.Reject(label);
   LabelNewPoints(frame, &labels);
   LabelFloor(frame, ground, verified, &labels);
   out->timings.vote_ms += MsSince(start);
@@ -276,12 +279,14 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   prediction_ = nullptr;
 }
 
-void LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& matches,
-                                   const KeyframePoints& points, const ResolvedLabels& resolved,
-                                   std::vector<int>* labels) {
+std::vector<int> LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& matches,
+                                               const KeyframePoints& points,
+                                               const ResolvedLabels& resolved,
+                                               std::vector<int>* labels) {
   // Candidates of earlier key frames: confirmed when they hold a cluster of their own again or
   // their points still move apart from their clusters; else they were no motion.
   const std::vector<int>& held = points.cluster_label;
+  std::vector<int> unconfirmed;
   for (int label : registry_.CandidatesBefore(keyframes_ + 1)) {
     const bool holds_cluster = std::find(held.begin(), held.end(), label) != held.end();
     const auto distinct = resolved.distinct.find(label);
@@ -289,7 +294,7 @@ void LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& matches,
       registry_.Confirm(label);
       continue;
     }
-    registry_.Reject(label);
+    unconfirmed.push_back(label);
     std::vector<int> cluster_of_feature(labels->size(), -1);
     for (size_t i = 0; i < matches.size(); ++i)
       cluster_of_feature[matches[i].to] = points.cluster[i];
@@ -300,6 +305,7 @@ void LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& matches,
       (*labels)[f] = back == label ? LabelRegistry::kNoLabel : back;
     }
   }
+  return unconfirmed;
 }
 
 void LabelTracker::Publish(const std::vector<int>& labels, FrameLabels* out) const {
@@ -423,6 +429,7 @@ std::map<int, bool> LabelTracker::MoversApart(LongBaseline* baseline,
 
 void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
                               const std::vector<std::vector<FeatureMatch>>& window_matches,
+                              const std::vector<int>& carried, std::vector<int>* unconfirmed,
                               std::vector<int>* labels, std::vector<uint8_t>* verified) {
   if (!b.valid) return;
   ShedStaticPoints(b, window_matches, labels, verified);
@@ -458,6 +465,10 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
         break;
       }
     }
+    if (label < 0 && options_.rescan_confirms) {
+      label = FoundAgain(features, carried, unconfirmed);
+      if (label >= 0) motions.emplace(label, mover.motion);
+    }
     if (label < 0) {
       label = NewOrRecognised(frame, features, taken), taken.push_back(label);
       motions.emplace(label, mover.motion);
@@ -477,6 +488,15 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
     join(GrowMover(b.correspondences, own, still_static, motion, b.static_motion, options_.scan),
          label);
   }
+}
+
+int LabelTracker::FoundAgain(const std::vector<int>& features, const std::vector<int>& carried,
+                             std::vector<int>* unconfirmed) {
+  const int label = CarriedCandidate(features, carried, *unconfirmed, options_.rescan_min_share);
+  if (label < 0) return -1;
+  registry_.Confirm(label);
+  std::erase(*unconfirmed, label);
+  return label;
 }
 
 void LabelTracker::DetachStrays(const StereoFrame& frame, const std::vector<int>& carried,

@@ -63,19 +63,24 @@ struct LabelTrackerOptions {
   LabelEvidenceOptions evidence;
   KnnLabelOptions knn;
   ReidOptions reid;  // a new motion that looks like a mover lost lately continues its label
-  int scan_baseline_frames = 15;  // the long baseline of the motion scan and of the movers'
-                                  // separation test: the newest key frame at least this many
-                                  // frames old (0: no scan) [frames]
-  int scan_min_frames = 10;       // before one is that old: the oldest key frame, if at least this
-                                  // old [frames]
-  MotionScanOptions scan;         // slow and small movers over the long baseline (motion_scan.h)
-  int split_labels = 1;           // 1: a mover's points that lie apart from its main group and
-                                  // move otherwise are a body of their own or static
-                                  // (DetachStrays); 0: off
-  LabelSplitOptions split;        // what lies apart (label_split.h)
-  double object_extent_m = 2.5;   // clusters smaller than this may be objects; the static
-                                  // world is the widest cluster (extent: the diagonal of its
-                                  // points' 10-90 % box) [m]
+  int scan_baseline_frames = 15;   // the long baseline of the motion scan and of the movers'
+                                   // separation test: the newest key frame at least this many
+                                   // frames old (0: no scan) [frames]
+  int scan_min_frames = 10;        // before one is that old: the oldest key frame, if at least this
+                                   // old [frames]
+  MotionScanOptions scan;          // slow and small movers over the long baseline (motion_scan.h)
+  int split_labels = 1;            // 1: a mover's points that lie apart from its main group and
+                                   // move otherwise are a body of their own or static
+                                   // (DetachStrays); 0: off
+  LabelSplitOptions split;         // what lies apart (label_split.h)
+  int rescan_confirms = 0;         // 1: a candidate the next key frame does not confirm is
+                                   // confirmed when the motion scan finds a group there again
+                                   // (FoundAgain; docs/tracking.md says why it is off); 0: off
+  double rescan_min_share = 0.33;  // the share of that group's features that carried the
+                                   // candidate (a far body's features come and go) [0..1]
+  double object_extent_m = 2.5;    // clusters smaller than this may be objects; the static
+                                   // world is the widest cluster (extent: the diagonal of its
+                                   // points' 10-90 % box) [m]
   int retire_after_keyframes = 10;  // a label no key frame carried for this many retires
   double ground_band_m = 0.02;      // a stereo point this close to the floor (where the robot's
                                     // predicted pose puts it, Process' `ground`) whose mover label
@@ -184,18 +189,28 @@ class LabelTracker {
   void LearnInWindow(const std::vector<std::vector<FeatureMatch>>& window_matches,
                      const std::vector<int>& now, const std::vector<uint8_t>& verified,
                      const std::function<bool(int old, int feature)>& replaces);
+  // `carried`: per feature, the label its window vote continues; `unconfirmed`: the candidates
+  // this key frame did not confirm (ConfirmOrReject). With rescan_confirms, a group the scan
+  // finds whose features carried one of them confirms it (FoundAgain) and leaves the list.
   void ScanStatic(const StereoFrame& frame, const LongBaseline& baseline,
                   const std::vector<std::vector<FeatureMatch>>& window_matches,
+                  const std::vector<int>& carried, std::vector<int>* unconfirmed,
                   std::vector<int>* labels, std::vector<uint8_t>* verified);
+  // The candidate of `unconfirmed` that `features` carried (CarriedCandidate), confirmed and
+  // taken off the list; -1 if none.
+  int FoundAgain(const std::vector<int>& features, const std::vector<int>& carried,
+                 std::vector<int>* unconfirmed);
   // The labels the clusters take (-1: none), new labels created.
   std::vector<int> ClusterLabels(const StereoFrame& frame, const std::vector<FeatureMatch>& matches,
                                  const std::vector<Correspondence>& correspondences,
                                  const Segmentation& segmentation,
                                  const std::vector<LabelVote>& votes,
                                  const std::optional<Pose3>& static_motion);
-  // Candidates of earlier key frames: confirmed, or rejected with their points given back.
-  void ConfirmOrReject(const std::vector<FeatureMatch>& matches, const KeyframePoints& points,
-                       const ResolvedLabels& resolved, std::vector<int>* labels);
+  // Candidates of earlier key frames: confirmed, or their points given back and the label
+  // returned (the caller rejects it unless the scan finds it again).
+  std::vector<int> ConfirmOrReject(const std::vector<FeatureMatch>& matches,
+                                   const KeyframePoints& points, const ResolvedLabels& resolved,
+                                   std::vector<int>* labels);
   // The labels shown (candidates hidden as -1) and the features the robot's odometry may use.
   void Publish(const std::vector<int>& labels, FrameLabels* out) const;
   void LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const;

@@ -250,6 +250,12 @@ TEST(LabelTracker, RefusesInvalidOptions) {
   o.split_labels = 2;
   EXPECT_NE(o.Check().find("split_labels"), std::string::npos) << o.Check();
   o = {};
+  o.rescan_confirms = 2;
+  EXPECT_NE(o.Check().find("rescan_confirms"), std::string::npos) << o.Check();
+  o = {};
+  o.rescan_min_share = 0;
+  EXPECT_NE(o.Check().find("rescan_min_share"), std::string::npos) << o.Check();
+  o = {};
   o.split.link_m = -1;
   EXPECT_NE(o.Check().find("split: link_m"), std::string::npos) << o.Check();
 }
