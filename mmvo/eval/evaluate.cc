@@ -50,6 +50,7 @@ std::map<int, Vec3> TruthSizes(const fs::path& dataset) {
   if (!fs::exists(path)) return sizes;
   try {
     const YAML::Node objects = YAML::LoadFile(path.string())["objects"];
+    if (!objects.IsSequence()) throw InputError(path.string() + ": expected a list under objects:");
     for (const YAML::Node& object : objects) {
       const YAML::Node size = object["size"];
       if (!size.IsSequence() || size.size() != 3) {

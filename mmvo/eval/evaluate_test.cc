@@ -210,15 +210,19 @@ TEST(Evaluate, DetectionCountsFromWhenTheMoversMotionShows) {
 TEST(Evaluate, AMalformedObjectsYamlIsNamed) {
   const Folders f = MakeStartingMover("mmvo_eval_bad_objects_yaml");
   WriteCalib(f.dataset);
-  std::ofstream(f.dataset / "gt" / "objects.yaml") << "objects:\n  - id: 5\n    size: [0.6]\n";
-  try {
-    Evaluate(f.dataset, f.estimate);
-    ADD_FAILURE() << "no error for a size of one number";
-  } catch (const std::exception& error) {
-    EXPECT_NE(std::string(error.what()).find("objects.yaml:2: a mover's size must be 3 numbers"),
-              std::string::npos)
-        << error.what();
-  }
+  const auto expect_error = [&](const std::string& text, const std::string& message) {
+    std::ofstream(f.dataset / "gt" / "objects.yaml") << text;
+    try {
+      Evaluate(f.dataset, f.estimate);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const std::exception& error) {
+      EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
+    }
+  };
+  expect_error("objects:\n  - id: 5\n    size: [0.6]\n",
+               "objects.yaml:2: a mover's size must be 3 numbers");
+  expect_error("movers: []\n", "objects.yaml: expected a list under objects:");
+  expect_error("objects:\n  - id: five\n    size: [0.6, 0.6, 1]\n", "objects.yaml:2:");
 }
 
 TEST(Evaluate, CombinedTableSaysWhichRunsHaveNoSegmentation) {
