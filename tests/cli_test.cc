@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -306,6 +307,10 @@ TEST(Cli, RunWritesAnEstimateFolderAndBenchReportsStages) {
   const std::string bench_text((std::istreambuf_iterator<char>(bench_in)), {});
   EXPECT_NE(bench_text.find("\"ms_per_stage\""), std::string::npos);
   EXPECT_NE(bench_text.find("\"fps\""), std::string::npos);
+  const nlohmann::json bench_figures = nlohmann::json::parse(bench_text);
+  EXPECT_GT(bench_figures["peak_rss_mb"].get<double>(), 1) << "a process holds more than 1 MiB";
+  EXPECT_GE(bench_figures["objects_tracked"].get<int>(), 0);
+  EXPECT_GE(bench_figures["ms_per_object_frame"].get<double>(), 0);
 }
 
 TEST(Cli, RunWithABadConfigExitsWithStatus2AndWritesNothing) {

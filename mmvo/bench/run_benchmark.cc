@@ -1,5 +1,7 @@
 #include "mmvo/bench/run_benchmark.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/core.hpp>
@@ -7,6 +9,15 @@
 #include "mmvo/pipeline/sequence_run.h"
 
 namespace mmvo {
+namespace {
+
+double PeakRssMb() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return double(usage.ru_maxrss) / 1024;  // Linux gives KiB
+}
+
+}  // namespace
 
 nlohmann::json RunBenchmark::Json() const {
   nlohmann::json json;
@@ -14,6 +25,9 @@ nlohmann::json RunBenchmark::Json() const {
   json["fps"] = fps;
   json["fps_with_reading"] = fps_with_reading;
   for (const auto& [stage, ms] : ms_per_stage) json["ms_per_stage"][stage] = ms;
+  json["objects_tracked"] = objects_tracked;
+  json["ms_per_object_frame"] = ms_per_object_frame;
+  json["peak_rss_mb"] = peak_rss_mb;
   return json;
 }
 
@@ -29,6 +43,10 @@ std::string RunBenchmark::Table() const {
   std::snprintf(line, sizeof(line),
                 "%d frames, one thread: %.1f frames/s (%.1f with PNG reading)\n", frames, fps,
                 fps_with_reading);
+  text += line;
+  std::snprintf(line, sizeof(line),
+                "%d objects tracked, %.2f ms per object and frame; peak memory %.0f MiB\n",
+                objects_tracked, ms_per_object_frame, peak_rss_mb);
   return text + line;
 }
 
@@ -48,6 +66,15 @@ RunBenchmark BenchmarkRun(const StereoSequence& sequence, const RunOptions& opti
   const double read_ms = read == summary.times.total_ms.end() ? 0.0 : read->second;
   result.fps_with_reading = 1000.0 * frames / (summary.times.ProcessingMs() + read_ms);
   for (const auto& [stage, ms] : summary.times.total_ms) result.ms_per_stage[stage] = ms / frames;
+  result.objects_tracked = int(summary.objects.size());
+  double object_ms = 0;
+  long object_frames = 0;
+  for (const auto& [label, object] : summary.objects) {
+    object_ms += object.stats.ms;
+    object_frames += object.stats.tracked + object.stats.gaps;
+  }
+  result.ms_per_object_frame = object_frames > 0 ? object_ms / double(object_frames) : 0;
+  result.peak_rss_mb = PeakRssMb();
   return result;
 }
 

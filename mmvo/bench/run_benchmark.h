@@ -18,8 +18,15 @@ struct RunBenchmark {
   double fps = 0;                              // frames per second of processing [1/s]
   double fps_with_reading = 0;                 // the same with the PNG reading [1/s]
   std::map<std::string, double> ms_per_stage;  // per frame [ms], run.json's stage names
-  nlohmann::json Json() const;  // frames, fps, fps_with_reading, ms_per_stage.<stage>
-  std::string Table() const;    // stage and ms/frame, then the frames/s line
+  int objects_tracked = 0;         // motion labels given an odometry of their own (multi mode)
+  double ms_per_object_frame = 0;  // their odometries' time over the frames they were tracked
+                                   // in: the cost of one more body in view [ms]
+  double peak_rss_mb = 0;          // the process's peak resident memory so far (getrusage; with
+                                   // several runs in one process, the largest) [MiB]
+  // frames, fps, fps_with_reading, ms_per_stage.<stage>, objects_tracked,
+  // ms_per_object_frame, peak_rss_mb
+  nlohmann::json Json() const;
+  std::string Table() const;  // stage and ms/frame, then the frames/s line
 };
 
 // Runs `mode` over the first `max_frames` frames (-1: all) without writing anything. Sets

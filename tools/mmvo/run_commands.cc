@@ -65,7 +65,9 @@ CLI::App* AddBenchRunCommand(CLI::App& bench, BenchRunFlags& f) {
   cmd->add_option("--json", f.json,
                   "also write the figures to this JSON file: fps, fps_with_reading, ms_per_stage\n"
                   "(read, detect, describe, stereo, match, pnp, pose, keyframe; in multi mode\n"
-                  "also label_match, segmentation, vote, association), frames");
+                  "also label_match, segmentation, vote, association, objects), frames,\n"
+                  "objects_tracked, ms_per_object_frame (the objects' odometry per body and\n"
+                  "frame it was live in), peak_rss_mb (the process's peak memory)");
   return cmd;
 }
 
