@@ -132,6 +132,27 @@ TEST(ObjectTracker, TwoBoxesGetTheirOwnTrajectoriesAndCentres) {
   }
 }
 
+TEST(ObjectTracker, BeyondMaxLiveObjectsALabelIsDroppedNotTracked) {
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 40, 2),
+                                             MakeBox(Vec3(0.6, 1.0, 0.6), 40, 4)};
+  ObjectTrackerOptions options;
+  options.max_live_objects = 1;
+  ObjectTracker tracker(StereoRig{}, options);
+  for (int i = 0; i < 20; ++i) {
+    const Scene s = Observe(corridor, boxes, {-0.6, 0.6}, i);
+    // Label 1 retires after frame 9: its slot frees, but label 2 stays dropped.
+    tracker.Process(s.frame, s.labels, i < 10 ? std::set<int>{1, 2} : std::set<int>{2},
+                    CameraPose(i), FloorInCam(i));
+  }
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks().count(1), 1u);
+  EXPECT_EQ(tracker.dropped(), (std::map<int, int>{{2, 0}}));
+  EXPECT_EQ(tracker.Trajectories(OriginMethod::kBoxCentre, false).at(1).size(), 10u);
+  options.max_live_objects = 0;
+  EXPECT_NE(options.Check().find("max_live_objects"), std::string::npos);
+}
+
 TEST(ObjectTrack, ABodyOnTheFloorKeepsToItAndATumblingOneDoesNot) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};

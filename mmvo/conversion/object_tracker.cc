@@ -10,6 +10,7 @@ std::string ObjectTrackerOptions::Check() const {
     return "origin must be box_centre or surface_centroid";
   }
   if (update != "offline" && update != "online") return "update must be offline or online";
+  if (max_live_objects < 1) return "max_live_objects must be >= 1";
   return "";
 }
 
@@ -24,11 +25,20 @@ void ObjectTracker::Process(const StereoFrame& frame, const std::vector<int>& la
   if (labels.size() != frame.features.size()) {
     throw std::invalid_argument("ObjectTracker::Process: one label per feature expected");
   }
-  // A label starts its track at the first frame that shows it.
+  // A label starts its track at the first frame that shows it, while fewer than
+  // max_live_objects tracks are live.
+  int live_tracks = 0;
+  for (const auto& [label, track] : tracks_) live_tracks += live.count(label) ? 1 : 0;
   for (int label : labels) {
-    if (label > 0 && live.count(label) && !tracks_.count(label)) {
-      tracks_.emplace(label, std::make_unique<ObjectTrack>(rig_, options_.track));
+    if (label <= 0 || !live.count(label) || tracks_.count(label) || dropped_.count(label)) {
+      continue;
     }
+    if (live_tracks >= options_.max_live_objects) {
+      dropped_.emplace(label, frame.index);
+      continue;
+    }
+    tracks_.emplace(label, std::make_unique<ObjectTrack>(rig_, options_.track));
+    ++live_tracks;
   }
   std::vector<uint8_t> usable(labels.size());
   for (auto& [label, track] : tracks_) {

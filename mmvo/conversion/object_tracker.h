@@ -23,7 +23,10 @@ struct ObjectTrackerOptions {
   std::string update = "offline";     // offline: every pose with the body frame from all the
                                       // points of the run; online: each pose with the one known
                                       // at its frame
-  std::string Check() const;          // empty when valid
+  int max_live_objects = 32;  // at most this many live labels have an odometry at once; a label
+                              // born beyond them is labelled but never tracked (dropped(): the
+                              // cost and memory stay bounded with many movers) [labels]
+  std::string Check() const;  // empty when valid
   OriginMethod Method() const { return ParseOriginMethod(origin); }
   bool Online() const { return update == "online"; }
 };
@@ -41,11 +44,15 @@ class ObjectTracker {
   // is options.Method(), options.Online()).
   std::map<int, Trajectory> Trajectories(OriginMethod method, bool online) const;
   const std::map<int, std::unique_ptr<ObjectTrack>>& tracks() const { return tracks_; }
+  // The labels given no odometry because max_live_objects were live when they were born, with
+  // the frame index of that first frame.
+  const std::map<int, int>& dropped() const { return dropped_; }
 
  private:
   StereoRig rig_;
   ObjectTrackerOptions options_;
   std::map<int, std::unique_ptr<ObjectTrack>> tracks_;
+  std::map<int, int> dropped_;
 };
 
 }  // namespace mmvo

@@ -57,6 +57,7 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
   const FieldList objects = {
       {"objects.origin", &o.origin},
       {"objects.update", &o.update},
+      {"objects.max_live_objects", &o.max_live_objects},
       {"objects.track.min_features", &t.min_features},
       {"objects.track.min_segment_poses", &t.min_segment_poses},
       {"objects.track.gate_margin_m", &t.gate_margin_m},

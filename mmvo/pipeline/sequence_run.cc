@@ -135,6 +135,21 @@ std::map<int, ObjectSummary> ObjectSummaries(const ObjectTracker& objects) {
   return out;
 }
 
+// The object labels without a trajectory, and why (ObjectDropped).
+std::map<int, ObjectDropped> DroppedObjects(const ObjectTracker& objects,
+                                            const std::map<int, LabelStats>& labels) {
+  std::map<int, ObjectDropped> out;
+  const auto first_frame = [&](int label) {
+    const auto s = labels.find(label);
+    return s == labels.end() ? -1 : s->second.first_frame;
+  };
+  for (const auto& [label, frame] : objects.dropped()) out[label] = {"max_live_objects", frame};
+  for (const auto& [label, track] : objects.tracks()) {
+    if (track->stats().tracked == 0) out[label] = {"too_few_points", first_frame(label)};
+  }
+  return out;
+}
+
 // The output replaces what is there on success, so it must not be the dataset (or hold it),
 // nor any folder that is not an earlier estimate.
 void CheckOutputFolder(const std::filesystem::path& dataset, const std::filesystem::path& output) {
@@ -234,6 +249,11 @@ nlohmann::json RunSummary::Json(const RunOptions& options,
           {"box_extent_seen", {o.box.seen_x, o.box.seen_y}},
           {"box_points", o.box.points}};
     }
+    json["objects_dropped"] = nlohmann::json::object();
+    for (const auto& [label, d] : objects_dropped) {
+      json["objects_dropped"][std::to_string(label)] = {{"reason", d.reason},
+                                                        {"first_frame", d.first_frame}};
+    }
   }
   json["tracking_losses"] = nlohmann::json::array();
   for (const TrackingLoss& loss : losses) {
@@ -310,7 +330,10 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   summary.frames = frames;
   summary.times.frames = frames;
   summary.labels = labeller.Stats();
-  if (objects) summary.objects = ObjectSummaries(*objects);
+  if (objects) {
+    summary.objects = ObjectSummaries(*objects);
+    summary.objects_dropped = DroppedObjects(*objects, summary.labels);
+  }
   if (request.write) {
     WriteTum(folder->staging() / "cam0.tum", cam0);
     if (objects) WriteObjects(*objects, options.objects, folder->staging());

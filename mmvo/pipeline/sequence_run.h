@@ -48,6 +48,13 @@ struct ObjectSummary {
   int on_floor_segments = 0;  // segments whose poses were taken as moving on the floor
 };
 
+// An object label that got no trajectory, and why: "max_live_objects" (as many others had an
+// odometry when it was born) or "too_few_points" (never min_features features in a frame).
+struct ObjectDropped {
+  std::string reason;
+  int first_frame = -1;  // the label's first frame
+};
+
 struct RunSummary {
   RunMode mode = RunMode::kMulti;
   int frames = 0;
@@ -56,9 +63,10 @@ struct RunSummary {
   std::vector<TrackingLoss> losses;
   StageTimes times;
   double mean_features = 0, mean_stereo = 0, mean_inliers = 0;
-  double mean_unlabelled = 0;            // features per frame without a label (multi mode)
-  std::map<int, LabelStats> labels;      // per motion label (multi mode)
-  std::map<int, ObjectSummary> objects;  // per object label with an odometry (multi mode)
+  double mean_unlabelled = 0;                    // features per frame without a label (multi mode)
+  std::map<int, LabelStats> labels;              // per motion label (multi mode)
+  std::map<int, ObjectSummary> objects;          // per object label with an odometry (multi mode)
+  std::map<int, ObjectDropped> objects_dropped;  // per object label without a trajectory
   nlohmann::json Json(const RunOptions& options, const std::filesystem::path& dataset) const;
 };
 
