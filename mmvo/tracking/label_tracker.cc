@@ -467,7 +467,7 @@ void LabelTracker::ScanStatic(const StereoFrame& frame, const LongBaseline& b,
     }
     if (label < 0 && options_.rescan_confirms) {
       label = FoundAgain(features, carried, unconfirmed);
-      if (label >= 0) motions.emplace(label, mover.motion);
+      if (label >= 0) motions.emplace(label, mover.motion), taken.push_back(label);
     }
     if (label < 0) {
       label = NewOrRecognised(frame, features, taken), taken.push_back(label);
