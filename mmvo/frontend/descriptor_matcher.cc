@@ -14,16 +14,22 @@ int BestMatch(const StereoFrame& from, int i, const StereoFrame& to,
               const DescriptorMatchOptions& o, const std::vector<uint8_t>* to_usable) {
   const FrameFeature& feature = from.features[i];
   int best = -1, best_distance = 1 << 30, second_distance = 1 << 30;
-  for (int j = 0; j < int(to.features.size()); ++j) {
+  auto consider = [&](int j) {
     const FrameFeature& candidate = to.features[j];
-    if (!candidate.HasStereo() || (to_usable && !(*to_usable)[j])) continue;
-    if ((candidate.pixel - feature.pixel).norm() > o.max_flow_px) continue;
+    if (!candidate.HasStereo() || (to_usable && !(*to_usable)[j])) return;
+    if ((candidate.pixel - feature.pixel).norm() > o.max_flow_px) return;
     const int d = HammingDistance(feature.descriptor, candidate.descriptor);
-    if (d < best_distance) {
+    if (d < best_distance || (d == best_distance && j < best)) {
       second_distance = best_distance, best_distance = d, best = j;
     } else if (d < second_distance) {
       second_distance = d;
     }
+  };
+  // The grid narrows the search to the flow window; a frame built without one is searched whole.
+  if (to.grid.Covers(to.features)) {
+    to.grid.ForEachNear(feature.pixel, o.max_flow_px, consider);
+  } else {
+    for (int j = 0; j < int(to.features.size()); ++j) consider(j);
   }
   const bool good =
       best >= 0 && best_distance <= o.max_hamming && best_distance < o.ratio * second_distance;

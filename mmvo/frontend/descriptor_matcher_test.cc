@@ -95,6 +95,32 @@ TEST(MatchFeatures, MatchesMustBeMutual) {
   EXPECT_EQ(m[0].to, 0);
 }
 
+TEST(MatchFeatures, TheGridFindsWhatTheWholeSearchFinds) {
+  // A lattice of features (every third mono) with few descriptor values, so that ties and
+  // ratio rejections are common; the second frame shifted by flows up to the gate. The frames
+  // searched through their grids must give the matches of the frames searched whole.
+  std::vector<FrameFeature> from_features, to_features;
+  for (int k = 0; k < 400; ++k) {
+    const double u = 20 + (k * 37) % 620, v = 15 + (k * 53) % 340;
+    from_features.push_back(Feature(u, v, (k * 7) % 23, k % 3 != 0));
+    to_features.push_back(Feature(u + (k % 11) * 5 - 25, v + (k % 7) * 6 - 18, (k * 5) % 23));
+  }
+  StereoFrame from = Frame(from_features), to = Frame(to_features);
+  DescriptorMatchOptions o;
+  o.max_flow_px = 40;
+  o.ratio = 0.95;
+  const std::vector<FeatureMatch> whole = MatchFeatures(from, to, o);
+  from.grid = FeatureGrid(from.features, 672, 376, 16);
+  to.grid = FeatureGrid(to.features, 672, 376, 16);
+  const std::vector<FeatureMatch> gridded = MatchFeatures(from, to, o);
+  ASSERT_GT(whole.size(), 20u) << "the case must hold matches";
+  ASSERT_EQ(gridded.size(), whole.size());
+  for (size_t m = 0; m < whole.size(); ++m) {
+    EXPECT_EQ(gridded[m].from, whole[m].from) << m;
+    EXPECT_EQ(gridded[m].to, whole[m].to) << m;
+  }
+}
+
 TEST(MatchFeatures, InvalidOptionsThrow) {
   const StereoFrame a = Frame({Feature(100, 100, 0)});
   for (auto set : {+[](DescriptorMatchOptions& o) { o.max_hamming = -1; },

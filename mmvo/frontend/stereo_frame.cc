@@ -14,7 +14,8 @@ FeatureGrid::FeatureGrid(const std::vector<FrameFeature>& features, int width, i
     : cell_px_(cell_px),
       cols_((width + cell_px - 1) / cell_px),
       rows_((height + cell_px - 1) / cell_px),
-      cells_(size_t(cols_) * rows_) {
+      cells_(size_t(cols_) * rows_),
+      feature_count_(features.size()) {
   for (int i = 0; i < int(features.size()); ++i) {
     const int cx = std::clamp(int(features[i].pixel.x()) / cell_px_, 0, cols_ - 1);
     const int cy = std::clamp(int(features[i].pixel.y()) / cell_px_, 0, rows_ - 1);
@@ -26,21 +27,12 @@ void FeatureGrid::Query(const Vec2& pixel, double radius_px,
                         const std::vector<FrameFeature>& features,
                         std::vector<int>* indices) const {
   indices->clear();
-  if (cells_.empty()) return;
-  const int x0 = std::max(0, int(std::floor((pixel.x() - radius_px) / cell_px_)));
-  const int x1 = std::min(cols_ - 1, int(std::floor((pixel.x() + radius_px) / cell_px_)));
-  const int y0 = std::max(0, int(std::floor((pixel.y() - radius_px) / cell_px_)));
-  const int y1 = std::min(rows_ - 1, int(std::floor((pixel.y() + radius_px) / cell_px_)));
-  for (int cy = y0; cy <= y1; ++cy) {
-    for (int cx = x0; cx <= x1; ++cx) {
-      for (int i : cells_[size_t(cy) * cols_ + cx]) {
-        const Vec2 delta = features[i].pixel - pixel;
-        if (std::abs(delta.x()) <= radius_px && std::abs(delta.y()) <= radius_px) {
-          indices->push_back(i);
-        }
-      }
+  ForEachNear(pixel, radius_px, [&](int i) {
+    const Vec2 delta = features[i].pixel - pixel;
+    if (std::abs(delta.x()) <= radius_px && std::abs(delta.y()) <= radius_px) {
+      indices->push_back(i);
     }
-  }
+  });
   std::sort(indices->begin(), indices->end());
 }
 

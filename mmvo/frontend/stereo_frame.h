@@ -3,6 +3,8 @@
 // where one was found, and a grid for radius queries.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,11 +31,34 @@ class FeatureGrid {
   // Indices of features with |du| <= r and |dv| <= r (a square window), ascending.
   void Query(const Vec2& pixel, double radius_px, const std::vector<FrameFeature>& features,
              std::vector<int>* indices) const;
+  // Calls visit(i) for every feature in the cells that cover the square window of radius r
+  // about `pixel` (a superset of the window, in no particular order), without the sort.
+  template <typename Visit>
+  void ForEachNear(const Vec2& pixel, double radius_px, Visit&& visit) const;
+  // Whether it was built on these features (a default-built grid holds none).
+  bool Covers(const std::vector<FrameFeature>& features) const {
+    return !cells_.empty() && feature_count_ == features.size();
+  }
 
  private:
   int cell_px_ = 16, cols_ = 0, rows_ = 0;
   std::vector<std::vector<int>> cells_;
+  size_t feature_count_ = 0;
 };
+
+template <typename Visit>
+void FeatureGrid::ForEachNear(const Vec2& pixel, double radius_px, Visit&& visit) const {
+  if (cells_.empty()) return;
+  const int x0 = std::max(0, int(std::floor((pixel.x() - radius_px) / cell_px_)));
+  const int x1 = std::min(cols_ - 1, int(std::floor((pixel.x() + radius_px) / cell_px_)));
+  const int y0 = std::max(0, int(std::floor((pixel.y() - radius_px) / cell_px_)));
+  const int y1 = std::min(rows_ - 1, int(std::floor((pixel.y() + radius_px) / cell_px_)));
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      for (const int i : cells_[size_t(cy) * cols_ + cx]) visit(i);
+    }
+  }
+}
 
 struct StereoFrame {
   int index = 0;      // frame number in the sequence
