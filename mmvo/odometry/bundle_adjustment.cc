@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/odometry/schur_bundle.h"
+
 namespace mmvo {
 namespace {
 
@@ -47,6 +49,41 @@ ceres::CostFunction* BundleCost(const StereoRig& rig, const Measurement& m, doub
   return new ReprojectionCost<2>(rig, m, sigma);
 }
 
+// Local BA by Ceres' DENSE_SCHUR: the reference for SolveLocalBundleSchur.
+void SolveLocalBundleCeres(const StereoRig& rig, const BundleAdjustmentOptions& o,
+                           const std::vector<bool>& active, LocalBundle* bundle) {
+  std::vector<PoseParameters> poses;
+  for (const Pose3& pose : bundle->cam_from_ref) poses.push_back(ToParameters(pose));
+  ceres::Problem problem(FastProblem());
+  PoseManifold* manifold = new PoseManifold;  // shared by the pose blocks, owned by problem
+  for (PoseParameters& pose : poses) problem.AddParameterBlock(pose.data(), 7, manifold);
+  const std::vector<Vec3> start_points = bundle->points_ref;
+  for (size_t i = 0; i < bundle->observations.size(); ++i) {
+    const LocalBundle::Observation& obs = bundle->observations[i];
+    if (!active[i]) continue;
+    problem.AddResidualBlock(BundleCost(rig, obs.measurement, o.pixel_sigma_px),
+                             new ceres::HuberLoss(std::sqrt(Threshold(o, obs.measurement))),
+                             poses[obs.camera].data(), bundle->points_ref[obs.point].data());
+  }
+  for (size_t c = 0; c < poses.size(); ++c) {
+    if (bundle->fixed[c]) problem.SetParameterBlockConstant(poses[c].data());
+  }
+  const int prior_camera = bundle->prior_camera;
+  if (prior_camera >= 0 && prior_camera < int(poses.size()) && !bundle->fixed[prior_camera] &&
+      problem.NumResidualBlocks() > 0) {
+    AddPosePrior(bundle->prior, poses[size_t(prior_camera)].data(), &problem);
+  }
+  if (problem.NumResidualBlocks() > 0) {
+    ceres::Solver::Summary summary;
+    ceres::Solve(QuietOptions(o.local_iterations, ceres::DENSE_SCHUR), &problem, &summary);
+    if (summary.IsSolutionUsable()) {
+      for (size_t c = 0; c < poses.size(); ++c) bundle->cam_from_ref[c] = FromParameters(poses[c]);
+    } else {
+      bundle->points_ref = start_points;  // keep the bundle as it came
+    }
+  }
+}
+
 }  // namespace
 
 std::string BundleAdjustmentOptions::Check() const {
@@ -54,6 +91,9 @@ std::string BundleAdjustmentOptions::Check() const {
   if (!(chi2_stereo > 0) || !(chi2_mono > 0)) return "chi-square thresholds must be > 0";
   if (pose_iterations < 1 || pose_rounds < 1 || local_iterations < 1) {
     return "iterations and rounds must be >= 1";
+  }
+  if (local_solver != "schur" && local_solver != "ceres") {
+    return "local_solver must be schur or ceres, not '" + local_solver + "'";
   }
   return "";
 }
@@ -95,35 +135,17 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
   if (bundle->fixed.size() != bundle->cam_from_ref.size()) {
     throw std::invalid_argument("OptimizeLocalBundle: one fixed flag per pose expected");
   }
-  std::vector<PoseParameters> poses;
-  for (const Pose3& pose : bundle->cam_from_ref) poses.push_back(ToParameters(pose));
-  ceres::Problem problem(FastProblem());
-  PoseManifold* manifold = new PoseManifold;  // shared by the pose blocks, owned by problem
-  for (PoseParameters& pose : poses) problem.AddParameterBlock(pose.data(), 7, manifold);
-  const std::vector<Vec3> start_points = bundle->points_ref;
-  for (const LocalBundle::Observation& obs : bundle->observations) {
-    // Points behind a camera at the start stay out (and come out as outliers below).
-    if (!InFront(bundle->cam_from_ref[obs.camera], bundle->points_ref[obs.point])) continue;
-    problem.AddResidualBlock(BundleCost(rig, obs.measurement, o.pixel_sigma_px),
-                             new ceres::HuberLoss(std::sqrt(Threshold(o, obs.measurement))),
-                             poses[obs.camera].data(), bundle->points_ref[obs.point].data());
+  // Points behind a camera at the start stay out (and come out as outliers below).
+  std::vector<bool> active(bundle->observations.size());
+  for (size_t i = 0; i < active.size(); ++i) {
+    const LocalBundle::Observation& obs = bundle->observations[i];
+    active[i] =
+        InFront(bundle->cam_from_ref[size_t(obs.camera)], bundle->points_ref[size_t(obs.point)]);
   }
-  for (size_t c = 0; c < poses.size(); ++c) {
-    if (bundle->fixed[c]) problem.SetParameterBlockConstant(poses[c].data());
-  }
-  const int prior_camera = bundle->prior_camera;
-  if (prior_camera >= 0 && prior_camera < int(poses.size()) && !bundle->fixed[prior_camera] &&
-      problem.NumResidualBlocks() > 0) {
-    AddPosePrior(bundle->prior, poses[size_t(prior_camera)].data(), &problem);
-  }
-  if (problem.NumResidualBlocks() > 0) {
-    ceres::Solver::Summary summary;
-    ceres::Solve(QuietOptions(o.local_iterations, ceres::DENSE_SCHUR), &problem, &summary);
-    if (summary.IsSolutionUsable()) {
-      for (size_t c = 0; c < poses.size(); ++c) bundle->cam_from_ref[c] = FromParameters(poses[c]);
-    } else {
-      bundle->points_ref = start_points;  // keep the bundle as it came
-    }
+  if (o.local_solver == "schur") {
+    SolveLocalBundleSchur(rig, o, active, bundle);
+  } else {
+    SolveLocalBundleCeres(rig, o, active, bundle);
   }
   std::vector<bool> inlier(bundle->observations.size());
   for (size_t i = 0; i < inlier.size(); ++i) {

@@ -18,6 +18,9 @@ struct BundleAdjustmentOptions {
   int pose_iterations = 10;     // Levenberg-Marquardt iterations per motion-only round
   int pose_rounds = 2;          // rounds of optimise, classify, drop outliers
   int local_iterations = 5;     // Levenberg-Marquardt iterations of local BA
+  // Local BA's solver: "schur" (ours, schur_bundle.h) or "ceres" (Ceres' DENSE_SCHUR, the
+  // same model; the reference the tests hold ours to).
+  std::string local_solver = "schur";
   std::string Check() const;
 };
 

@@ -71,45 +71,71 @@ bool PoseManifold::MinusJacobian(const double* /*x*/, double* jacobian) const {
 }
 
 template <int N>
-bool ReprojectionCost<N>::Evaluate(double const* const* parameters, double* residuals,
-                                   double** jacobians) const {
-  const double* pose = parameters[0];
-  const Eigen::Map<const Vec3> point_ref(parameters[1]);
-  const Mat3 rotation = RotationOf(pose).toRotationMatrix();
+bool ReprojectionResidual(const StereoRig& rig, const Measurement& m, double inv_sigma,
+                          const Mat3& rotation, const Vec3& translation, const Vec3& point_ref,
+                          Eigen::Matrix<double, N, 1>* residual,
+                          Eigen::Matrix<double, N, 6>* d_pose,
+                          Eigen::Matrix<double, N, 3>* d_point) {
   const Vec3 rotated = rotation * point_ref;
-  const Vec3 p = rotated + Vec3(pose[0], pose[1], pose[2]);
+  const Vec3 p = rotated + translation;
   if (p.z() <= 1e-6) return false;  // behind the camera: let the solver step back
-  const PinholeCamera& k = rig_.left;
+  const PinholeCamera& k = rig.left;
   const double inv_z = 1.0 / p.z();
   const double u = k.fx * p.x() * inv_z + k.cx;
-  residuals[0] = (u - measurement_.pixel.x()) * inv_sigma_;
-  residuals[1] = (k.fy * p.y() * inv_z + k.cy - measurement_.pixel.y()) * inv_sigma_;
-  const double fx_baseline = k.fx * rig_.baseline_m;
-  if constexpr (N == 3) {
-    residuals[2] = (u - fx_baseline * inv_z - measurement_.u_right) * inv_sigma_;
-  }
-  if (!jacobians) return true;
+  (*residual)(0) = (u - m.pixel.x()) * inv_sigma;
+  (*residual)(1) = (k.fy * p.y() * inv_z + k.cy - m.pixel.y()) * inv_sigma;
+  const double fx_baseline = k.fx * rig.baseline_m;
+  if constexpr (N == 3) (*residual)(2) = (u - fx_baseline * inv_z - m.u_right) * inv_sigma;
+  if (!d_pose && !d_point) return true;
   // d residual / d p (the point in the camera), scaled by 1 / sigma.
   Eigen::Matrix<double, N, 3> d_p;
   const double inv_z2 = inv_z * inv_z;
   d_p.row(0) << k.fx * inv_z, 0, -k.fx * p.x() * inv_z2;
   d_p.row(1) << 0, k.fy * inv_z, -k.fy * p.y() * inv_z2;
   if constexpr (N == 3) d_p.row(2) << k.fx * inv_z, 0, -(k.fx * p.x() - fx_baseline) * inv_z2;
-  d_p *= inv_sigma_;
-  if (jacobians[0]) {
+  d_p *= inv_sigma;
+  if (d_pose) {
     // p = Exp(dw) R x + t + dt: dp/ddt = I, dp/ddw = -[R x]_x.
+    d_pose->template leftCols<3>() = d_p;
+    d_pose->template rightCols<3>() = -d_p * Skew(rotated);
+  }
+  if (d_point) *d_point = d_p * rotation;
+  return true;
+}
+
+template <int N>
+bool ReprojectionCost<N>::Evaluate(double const* const* parameters, double* residuals,
+                                   double** jacobians) const {
+  const double* pose = parameters[0];
+  const Mat3 rotation = RotationOf(pose).toRotationMatrix();
+  Eigen::Matrix<double, N, 1> residual;
+  Eigen::Matrix<double, N, 6> d_pose;
+  Eigen::Matrix<double, N, 3> d_point;
+  const bool want_pose = jacobians && jacobians[0], want_point = jacobians && jacobians[1];
+  if (!ReprojectionResidual<N>(rig_, measurement_, inv_sigma_, rotation,
+                               Vec3(pose[0], pose[1], pose[2]), Vec3(parameters[1]), &residual,
+                               want_pose ? &d_pose : nullptr, want_point ? &d_point : nullptr)) {
+    return false;
+  }
+  for (int r = 0; r < N; ++r) residuals[r] = residual(r);
+  if (want_pose) {
     Eigen::Map<Eigen::Matrix<double, N, 7, Eigen::RowMajor>> j(jacobians[0]);
-    j.template leftCols<3>() = d_p;
-    j.template middleCols<3>(3) = -d_p * Skew(rotated);
+    j.template leftCols<6>() = d_pose;
     j.col(6).setZero();
   }
-  if (jacobians[1]) {
+  if (want_point) {
     Eigen::Map<Eigen::Matrix<double, N, 3, Eigen::RowMajor>> j(jacobians[1]);
-    j = d_p * rotation;
+    j = d_point;
   }
   return true;
 }
 
+template bool ReprojectionResidual<2>(const StereoRig&, const Measurement&, double, const Mat3&,
+                                      const Vec3&, const Vec3&, Eigen::Matrix<double, 2, 1>*,
+                                      Eigen::Matrix<double, 2, 6>*, Eigen::Matrix<double, 2, 3>*);
+template bool ReprojectionResidual<3>(const StereoRig&, const Measurement&, double, const Mat3&,
+                                      const Vec3&, const Vec3&, Eigen::Matrix<double, 3, 1>*,
+                                      Eigen::Matrix<double, 3, 6>*, Eigen::Matrix<double, 3, 3>*);
 template class ReprojectionCost<2>;
 template class ReprojectionCost<3>;
 

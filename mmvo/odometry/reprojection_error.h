@@ -37,6 +37,16 @@ struct Measurement {
   double u_right = -1;  // negative: monocular
 };
 
+// The residual below for a pose given as its rotation and translation (cam_from_ref), with its
+// Jacobians (each optional) in the pose's tangent space (dt, dw) and in the point. False when
+// the point lies behind the camera (nothing written then).
+template <int N>
+bool ReprojectionResidual(const StereoRig& rig, const Measurement& m, double inv_sigma,
+                          const Mat3& rotation, const Vec3& translation, const Vec3& point_ref,
+                          Eigen::Matrix<double, N, 1>* residual,
+                          Eigen::Matrix<double, N, 6>* d_pose,
+                          Eigen::Matrix<double, N, 3>* d_point);
+
 // Residual (u, v[, u_right]) minus the measurement, over sigma, of a point seen from a pose.
 template <int N>
 class ReprojectionCost : public ceres::SizedCostFunction<N, 7, 3> {

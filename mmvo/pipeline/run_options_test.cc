@@ -59,7 +59,8 @@ TEST(RunOptions, NamesReadAndPrint) {
   EXPECT_EQ(options.objects.origin, "surface_centroid");
   EXPECT_EQ(options.objects.update, "online");
   EXPECT_EQ(options.objects.track.odometry.min_inliers, 9);
-  EXPECT_EQ(options.odometry.min_inliers, RunOptions{}.odometry.min_inliers) << "the robot's";
+  const RunOptions defaults;
+  EXPECT_EQ(options.odometry.min_inliers, defaults.odometry.min_inliers) << "the robot's";
   EXPECT_THAT(RunOptionsYaml(options), ::testing::HasSubstr("origin: surface_centroid"));
   EXPECT_EQ(RunOptionsJson(options)["objects"]["update"], "online");
   EXPECT_THAT(LoadError("objects:\n  origin: middle\n"),
@@ -88,7 +89,8 @@ TEST(RunOptions, PartialFileKeepsTheDefaults) {
   RunOptions options;
   LoadRunOptions(WriteFile("mmvo_partial.yaml", "odometry:\n  keyframe_interval: 3\n"), &options);
   EXPECT_EQ(options.odometry.keyframe_interval, 3);
-  EXPECT_EQ(options.odometry.keyframe_min_matches, RunOptions{}.odometry.keyframe_min_matches);
+  const RunOptions defaults;
+  EXPECT_EQ(options.odometry.keyframe_min_matches, defaults.odometry.keyframe_min_matches);
 }
 
 TEST(RunOptions, ErrorsNameFileLineAndKey) {

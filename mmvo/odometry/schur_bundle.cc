@@ -1,0 +1,381 @@
+#include "mmvo/odometry/schur_bundle.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "mmvo/geometry/pose.h"
+
+namespace mmvo {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Mat63 = Eigen::Matrix<double, 6, 3>;
+
+// Ceres' Levenberg-Marquardt constants: the start and bounds of the damping (the inverse of its
+// trust-region radius), the least gain ratio of an accepted step, the floor of the diagonal.
+constexpr double kInitialDamping = 1e-4;
+constexpr double kMinDamping = 1e-16;
+constexpr double kMinGainRatio = 1e-3;
+constexpr double kFunctionTolerance = 1e-6;   // on the cost change, relative to the cost
+constexpr double kParameterTolerance = 1e-8;  // on the step, relative to the parameters' norm
+constexpr double kMinDiagonal = 1e-6;
+
+// Huber's loss of a squared norm s with threshold d2 (on s), and its slope: the weight of the
+// observation's normal equations.
+struct Robust {
+  double rho = 0, weight = 1;
+};
+Robust Huber(double s, double d2) {
+  if (s <= d2) return {s, 1.0};
+  const double root = std::sqrt(s * d2);
+  return {2 * root - d2, d2 / root};
+}
+
+struct State {
+  std::vector<Mat3> rotation;  // per camera, cam_from_ref
+  std::vector<Vec3> translation;
+  std::vector<Vec3> points;
+};
+
+// The problem's fixed structure: which poses are free and which observations take part,
+// grouped by point.
+struct Layout {
+  std::vector<int> free_of_camera;  // -1: fixed
+  int free_count = 0;
+  std::vector<int> point_start;   // observations of point k: point_obs[start[k], start[k+1])
+  std::vector<int> point_obs;     // active observation indices
+  std::vector<double> threshold;  // per observation: the Huber threshold on its chi-square
+  double inv_sigma = 1;
+};
+
+struct Linearisation {
+  double cost = 0;
+  std::vector<Mat6> pose_hessian;
+  std::vector<Vec6> pose_gradient;
+  std::vector<Mat3> point_hessian;
+  std::vector<Vec3> point_gradient;
+  std::vector<Mat63> cross;  // per observation of a free pose: its pose-point block
+};
+
+struct Step {
+  std::vector<Vec6> pose;
+  std::vector<Vec3> point;
+};
+
+Layout MakeLayout(const BundleAdjustmentOptions& o, const std::vector<bool>& active,
+                  const LocalBundle& bundle) {
+  Layout layout;
+  layout.inv_sigma = 1.0 / o.pixel_sigma_px;
+  for (bool fixed : bundle.fixed) {
+    layout.free_of_camera.push_back(fixed ? -1 : layout.free_count++);
+  }
+  const size_t points = bundle.points_ref.size();
+  std::vector<int> count(points + 1, 0);
+  for (size_t i = 0; i < bundle.observations.size(); ++i) {
+    if (active[i]) ++count[size_t(bundle.observations[i].point) + 1];
+  }
+  for (size_t k = 0; k < points; ++k) count[k + 1] += count[k];
+  layout.point_start = count;
+  layout.point_obs.resize(size_t(count[points]));
+  for (size_t i = 0; i < bundle.observations.size(); ++i) {
+    if (active[i]) layout.point_obs[size_t(count[size_t(bundle.observations[i].point)]++)] = int(i);
+  }
+  for (const LocalBundle::Observation& obs : bundle.observations) {
+    layout.threshold.push_back(obs.measurement.u_right >= 0 ? o.chi2_stereo : o.chi2_mono);
+  }
+  return layout;
+}
+
+template <int N>
+bool AddObservation(const StereoRig& rig, const Layout& layout, const LocalBundle& bundle,
+                    const State& state, int i, Linearisation* lin) {
+  const LocalBundle::Observation& obs = bundle.observations[size_t(i)];
+  const size_t c = size_t(obs.camera), k = size_t(obs.point);
+  Eigen::Matrix<double, N, 1> r;
+  Eigen::Matrix<double, N, 6> d_pose;
+  Eigen::Matrix<double, N, 3> d_point;
+  const int f = layout.free_of_camera[c];
+  if (!ReprojectionResidual<N>(rig, obs.measurement, layout.inv_sigma, state.rotation[c],
+                               state.translation[c], state.points[k], &r,
+                               f >= 0 ? &d_pose : nullptr, &d_point)) {
+    return false;
+  }
+  const Robust robust = Huber(r.squaredNorm(), layout.threshold[size_t(i)]);
+  lin->cost += 0.5 * robust.rho;
+  const Eigen::Matrix<double, 3, N> point_t = robust.weight * d_point.transpose();
+  lin->point_hessian[k].noalias() += point_t * d_point;
+  lin->point_gradient[k].noalias() += point_t * r;
+  if (f >= 0) {
+    const Eigen::Matrix<double, 6, N> pose_t = robust.weight * d_pose.transpose();
+    lin->pose_hessian[size_t(f)].noalias() += pose_t * d_pose;
+    lin->pose_gradient[size_t(f)].noalias() += pose_t * r;
+    lin->cross[size_t(i)].noalias() = pose_t * d_point;
+  }
+  return true;
+}
+
+template <int N>
+std::optional<double> ObservationRho(const StereoRig& rig, const Layout& layout,
+                                     const LocalBundle::Observation& obs, double threshold,
+                                     const State& state) {
+  Eigen::Matrix<double, N, 1> r;
+  if (!ReprojectionResidual<N>(rig, obs.measurement, layout.inv_sigma,
+                               state.rotation[size_t(obs.camera)],
+                               state.translation[size_t(obs.camera)],
+                               state.points[size_t(obs.point)], &r, nullptr, nullptr)) {
+    return std::nullopt;
+  }
+  return Huber(r.squaredNorm(), threshold).rho;
+}
+
+Pose3 PoseOf(const State& state, size_t c) {
+  return MakePose(state.rotation[c], state.translation[c]);
+}
+
+// The prior's robustified residual, and with `lin` its normal equations.
+double AddPrior(const LocalBundle& bundle, const Layout& layout, const State& state,
+                Linearisation* lin) {
+  const int c = bundle.prior_camera;
+  if (c < 0 || c >= int(bundle.fixed.size()) || layout.free_of_camera[size_t(c)] < 0) return 0;
+  const PoseParameters pose = ToParameters(PoseOf(state, size_t(c)));
+  const double* parameters[1] = {pose.data()};
+  Vec6 r;
+  Eigen::Matrix<double, 6, 7, Eigen::RowMajor> jacobian;
+  double* jacobians[1] = {jacobian.data()};
+  PosePriorCost(bundle.prior).Evaluate(parameters, r.data(), lin ? jacobians : nullptr);
+  const double huber = bundle.prior.huber_sigmas;
+  const Robust robust = Huber(r.squaredNorm(), huber * huber);
+  if (lin) {
+    const Eigen::Matrix<double, 6, 6> d_pose = jacobian.leftCols<6>();
+    const size_t f = size_t(layout.free_of_camera[size_t(c)]);
+    lin->pose_hessian[f].noalias() += robust.weight * d_pose.transpose() * d_pose;
+    lin->pose_gradient[f].noalias() += robust.weight * d_pose.transpose() * r;
+  }
+  return 0.5 * robust.rho;
+}
+
+std::optional<Linearisation> Linearise(const StereoRig& rig, const Layout& layout,
+                                       const LocalBundle& bundle, const State& state) {
+  Linearisation lin;
+  lin.pose_hessian.assign(size_t(layout.free_count), Mat6::Zero());
+  lin.pose_gradient.assign(size_t(layout.free_count), Vec6::Zero());
+  lin.point_hessian.assign(state.points.size(), Mat3::Zero());
+  lin.point_gradient.assign(state.points.size(), Vec3::Zero());
+  lin.cross.resize(bundle.observations.size());
+  for (const int i : layout.point_obs) {
+    const bool ok = bundle.observations[size_t(i)].measurement.u_right >= 0
+                        ? AddObservation<3>(rig, layout, bundle, state, i, &lin)
+                        : AddObservation<2>(rig, layout, bundle, state, i, &lin);
+    if (!ok) return std::nullopt;
+  }
+  lin.cost += AddPrior(bundle, layout, state, &lin);
+  return lin;
+}
+
+// The cost at `state`; none when a point lies behind a camera that observes it.
+std::optional<double> Cost(const StereoRig& rig, const Layout& layout, const LocalBundle& bundle,
+                           const State& state) {
+  double cost = 0;
+  for (const int i : layout.point_obs) {
+    const LocalBundle::Observation& obs = bundle.observations[size_t(i)];
+    const double threshold = layout.threshold[size_t(i)];
+    const std::optional<double> rho = obs.measurement.u_right >= 0
+                                          ? ObservationRho<3>(rig, layout, obs, threshold, state)
+                                          : ObservationRho<2>(rig, layout, obs, threshold, state);
+    if (!rho) return std::nullopt;
+    cost += 0.5 * *rho;
+  }
+  return cost + AddPrior(bundle, layout, state, nullptr);
+}
+
+template <int D>
+Eigen::Matrix<double, D, D> Damped(const Eigen::Matrix<double, D, D>& h, double mu) {
+  Eigen::Matrix<double, D, D> damped = h;
+  for (int d = 0; d < D; ++d) damped(d, d) += mu * std::max(h(d, d), kMinDiagonal);
+  return damped;
+}
+
+// Solves (H + mu diag H) step = -g with the points eliminated; none when the reduced system
+// is not positive definite.
+std::optional<Step> SolveDamped(const Layout& layout, const LocalBundle& bundle,
+                                const Linearisation& lin, double mu) {
+  const int free = layout.free_count;
+  Eigen::MatrixXd reduced = Eigen::MatrixXd::Zero(6 * free, 6 * free);
+  Eigen::VectorXd rhs(6 * free);
+  for (int f = 0; f < free; ++f) {
+    reduced.block<6, 6>(6 * f, 6 * f) = Damped<6>(lin.pose_hessian[size_t(f)], mu);
+    rhs.segment<6>(6 * f) = -lin.pose_gradient[size_t(f)];
+  }
+  const size_t points = lin.point_hessian.size();
+  std::vector<Mat3> point_inverse(points);
+  std::vector<Mat63> weighted;
+  for (size_t k = 0; k < points; ++k) {
+    const Eigen::LLT<Mat3> llt(Damped<3>(lin.point_hessian[k], mu));
+    if (llt.info() != Eigen::Success) return std::nullopt;
+    point_inverse[k] = llt.solve(Mat3::Identity());
+    const int begin = layout.point_start[k], end = layout.point_start[k + 1];
+    weighted.clear();
+    for (int a = begin; a < end; ++a) {
+      const int i = layout.point_obs[size_t(a)];
+      weighted.push_back(lin.cross[size_t(i)] * point_inverse[k]);
+    }
+    for (int a = begin; a < end; ++a) {
+      const int fa = layout.free_of_camera[size_t(
+          bundle.observations[size_t(layout.point_obs[size_t(a)])].camera)];
+      if (fa < 0) continue;
+      const Mat63& wa = weighted[size_t(a - begin)];
+      rhs.segment<6>(6 * fa).noalias() += wa * lin.point_gradient[k];
+      for (int b = begin; b < end; ++b) {
+        const int ib = layout.point_obs[size_t(b)];
+        const int fb = layout.free_of_camera[size_t(bundle.observations[size_t(ib)].camera)];
+        if (fb < fa) continue;  // the upper triangle; mirrored below
+        reduced.block<6, 6>(6 * fa, 6 * fb).noalias() -= wa * lin.cross[size_t(ib)].transpose();
+      }
+    }
+  }
+  reduced.triangularView<Eigen::StrictlyLower>() = reduced.transpose();
+  const Eigen::LLT<Eigen::MatrixXd> llt(reduced);
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  const Eigen::VectorXd pose_step = llt.solve(rhs);
+  Step step;
+  for (int f = 0; f < free; ++f) step.pose.push_back(pose_step.segment<6>(6 * f));
+  step.point.resize(points);
+  for (size_t k = 0; k < points; ++k) {
+    Vec3 b = -lin.point_gradient[k];
+    for (int a = layout.point_start[k]; a < layout.point_start[k + 1]; ++a) {
+      const int i = layout.point_obs[size_t(a)];
+      const int f = layout.free_of_camera[size_t(bundle.observations[size_t(i)].camera)];
+      if (f >= 0) b.noalias() -= lin.cross[size_t(i)].transpose() * step.pose[size_t(f)];
+    }
+    step.point[k] = point_inverse[k] * b;
+  }
+  return step;
+}
+
+// The decrease of the quadratic model along the step: (mu step' D step - g' step) / 2.
+double ModelDecrease(const Linearisation& lin, const Step& step, double mu) {
+  double decrease = 0;
+  for (size_t f = 0; f < step.pose.size(); ++f) {
+    const Mat6& h = lin.pose_hessian[f];
+    for (int d = 0; d < 6; ++d) {
+      decrease += mu * std::max(h(d, d), kMinDiagonal) * step.pose[f](d) * step.pose[f](d);
+    }
+    decrease -= lin.pose_gradient[f].dot(step.pose[f]);
+  }
+  for (size_t k = 0; k < step.point.size(); ++k) {
+    const Mat3& h = lin.point_hessian[k];
+    for (int d = 0; d < 3; ++d) {
+      decrease += mu * std::max(h(d, d), kMinDiagonal) * step.point[k](d) * step.point[k](d);
+    }
+    decrease -= lin.point_gradient[k].dot(step.point[k]);
+  }
+  return 0.5 * decrease;
+}
+
+double StepNorm(const Step& step) {
+  double squared = 0;
+  for (const Vec6& d : step.pose) squared += d.squaredNorm();
+  for (const Vec3& d : step.point) squared += d.squaredNorm();
+  return std::sqrt(squared);
+}
+
+// The norm of the parameters Ceres' solver holds: the free poses' seven numbers (translation,
+// unit quaternion) and the points with observations.
+double StateNorm(const Layout& layout, const State& state, const std::vector<bool>& active_points) {
+  double squared = 0;
+  for (size_t c = 0; c < state.rotation.size(); ++c) {
+    if (layout.free_of_camera[c] >= 0) squared += state.translation[c].squaredNorm() + 1;
+  }
+  for (size_t k = 0; k < state.points.size(); ++k) {
+    if (active_points[k]) squared += state.points[k].squaredNorm();
+  }
+  return std::sqrt(squared);
+}
+
+// The state moved by the step: t' = t + dt, R' = Exp(dw) R (PoseManifold's update).
+State Moved(const Layout& layout, const State& state, const Step& step) {
+  State moved = state;
+  for (size_t c = 0; c < state.rotation.size(); ++c) {
+    const int f = layout.free_of_camera[c];
+    if (f < 0) continue;
+    const Vec6& d = step.pose[size_t(f)];
+    moved.translation[c] += d.head<3>();
+    const Vec3 w = d.tail<3>();
+    const double angle = w.norm();
+    if (angle > 0) {
+      moved.rotation[c] =
+          Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() * state.rotation[c];
+    }
+  }
+  for (size_t k = 0; k < state.points.size(); ++k) moved.points[k] += step.point[k];
+  return moved;
+}
+
+}  // namespace
+
+SchurSolveSummary SolveLocalBundleSchur(const StereoRig& rig,
+                                        const BundleAdjustmentOptions& options,
+                                        const std::vector<bool>& active, LocalBundle* bundle) {
+  const Layout layout = MakeLayout(options, active, *bundle);
+  SchurSolveSummary summary;
+  if (layout.point_obs.empty()) return summary;  // nothing measured: nothing to move
+  State state;
+  for (const Pose3& pose : bundle->cam_from_ref) {
+    state.rotation.push_back(pose.linear());
+    state.translation.push_back(pose.translation());
+  }
+  state.points = bundle->points_ref;
+  std::optional<Linearisation> lin = Linearise(rig, layout, *bundle, state);
+  if (!lin) return summary;  // a point behind its camera at the start: left as it came
+  summary.initial_cost = summary.final_cost = lin->cost;
+  std::vector<bool> active_points(state.points.size());
+  for (size_t k = 0; k < state.points.size(); ++k) {
+    active_points[k] = layout.point_start[k + 1] > layout.point_start[k];
+  }
+  double mu = kInitialDamping, growth = 2;
+  for (int iteration = 0; iteration < options.local_iterations; ++iteration) {
+    ++summary.iterations;
+    const std::optional<Step> step = SolveDamped(layout, *bundle, *lin, mu);
+    const double model_decrease = step ? ModelDecrease(*lin, *step, mu) : 0;
+    std::optional<State> trial;
+    std::optional<double> trial_cost;
+    if (step && model_decrease > 0) {
+      trial = Moved(layout, state, *step);
+      trial_cost = Cost(rig, layout, *bundle, *trial);
+    }
+    // Ceres' order: a step too short, or one that changes the cost by too little, ends the
+    // solve without being taken; then the gain ratio decides.
+    if (step && StepNorm(*step) <= kParameterTolerance * (StateNorm(layout, state, active_points) +
+                                                          kParameterTolerance)) {
+      break;
+    }
+    if (trial_cost && std::abs(lin->cost - *trial_cost) <= kFunctionTolerance * lin->cost) break;
+    const double gain = trial_cost ? (lin->cost - *trial_cost) / model_decrease : 0;
+    if (!trial_cost || gain <= kMinGainRatio) {
+      mu *= growth, growth *= 2;  // refused: a shorter, more gradient-like step
+      continue;
+    }
+    ++summary.accepted;
+    state = std::move(*trial);
+    summary.final_cost = *trial_cost;
+    mu = std::max(kMinDamping, mu * std::max(1.0 / 3, 1 - std::pow(2 * gain - 1, 3)));
+    growth = 2;
+    if (iteration + 1 < options.local_iterations) {
+      lin = Linearise(rig, layout, *bundle, state);
+      if (!lin) break;  // cannot happen: the trial cost evaluated every residual
+    }
+  }
+  for (size_t c = 0; c < state.rotation.size(); ++c) {
+    if (layout.free_of_camera[c] < 0) continue;
+    const Eigen::Quaterniond q = Eigen::Quaterniond(state.rotation[c]).normalized();
+    bundle->cam_from_ref[c] = MakePose(q.toRotationMatrix(), state.translation[c]);
+  }
+  bundle->points_ref = state.points;
+  return summary;
+}
+
+}  // namespace mmvo
