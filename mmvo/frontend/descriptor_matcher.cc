@@ -9,15 +9,21 @@ namespace mmvo {
 namespace {
 
 // The index of the best stereo feature of `to` for feature `i` of `from`, or -1 when it fails
-// a gate. Ties keep the lower index.
+// a gate. Ties keep the lower index. The descriptor distances are most of matching's time: a
+// clone for CPUs with POPCNT counts bits in one instruction (the build targets plain x86-64,
+// where std::popcount is a library call); the loader picks the clone the CPU runs.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("popcnt", "default")))
+#endif
 int BestMatch(const StereoFrame& from, int i, const StereoFrame& to,
               const DescriptorMatchOptions& o, const std::vector<uint8_t>* to_usable) {
   const FrameFeature& feature = from.features[i];
   int best = -1, best_distance = 1 << 30, second_distance = 1 << 30;
+  const double max_flow2 = o.max_flow_px * o.max_flow_px;
   auto consider = [&](int j) {
     const FrameFeature& candidate = to.features[j];
     if (!candidate.HasStereo() || (to_usable && !(*to_usable)[j])) return;
-    if ((candidate.pixel - feature.pixel).norm() > o.max_flow_px) return;
+    if ((candidate.pixel - feature.pixel).squaredNorm() > max_flow2) return;
     const int d = HammingDistance(feature.descriptor, candidate.descriptor);
     if (d < best_distance || (d == best_distance && j < best)) {
       second_distance = best_distance, best_distance = d, best = j;

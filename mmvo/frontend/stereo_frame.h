@@ -46,8 +46,11 @@ class FeatureGrid {
   size_t feature_count_ = 0;
 };
 
+// Always inlined: a caller built for a wider instruction set (descriptor_matcher.cc's POPCNT
+// clone) then runs its visitor with those instructions.
 template <typename Visit>
-void FeatureGrid::ForEachNear(const Vec2& pixel, double radius_px, Visit&& visit) const {
+[[gnu::always_inline]] inline void FeatureGrid::ForEachNear(const Vec2& pixel, double radius_px,
+                                                            Visit&& visit) const {
   if (cells_.empty()) return;
   const int x0 = std::max(0, int(std::floor((pixel.x() - radius_px) / cell_px_)));
   const int x1 = std::min(cols_ - 1, int(std::floor((pixel.x() + radius_px) / cell_px_)));
