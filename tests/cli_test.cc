@@ -311,6 +311,13 @@ TEST(Cli, RunWritesAnEstimateFolderAndBenchReportsStages) {
   EXPECT_GT(bench_figures["peak_rss_mb"].get<double>(), 1) << "a process holds more than 1 MiB";
   EXPECT_GE(bench_figures["objects_tracked"].get<int>(), 0);
   EXPECT_GE(bench_figures["ms_per_object_frame"].get<double>(), 0);
+  // Per frame: its processing time (they add up to the frames/s) and the live objects.
+  ASSERT_EQ(bench_figures["frame_ms"].size(), 6u);
+  ASSERT_EQ(bench_figures["frame_objects"].size(), 6u);
+  double total_ms = 0;
+  for (const auto& ms : bench_figures["frame_ms"]) total_ms += ms.get<double>();
+  EXPECT_NEAR(6 * 1000 / total_ms, bench_figures["fps"].get<double>(),
+              1e-6 * bench_figures["fps"].get<double>());
 }
 
 TEST(Cli, RunWithABadConfigExitsWithStatus2AndWritesNothing) {

@@ -28,6 +28,8 @@ nlohmann::json RunBenchmark::Json() const {
   json["objects_tracked"] = objects_tracked;
   json["ms_per_object_frame"] = ms_per_object_frame;
   json["peak_rss_mb"] = peak_rss_mb;
+  json["frame_ms"] = frame_ms;
+  json["frame_objects"] = frame_objects;
   return json;
 }
 
@@ -75,6 +77,8 @@ RunBenchmark BenchmarkRun(const StereoSequence& sequence, const RunOptions& opti
   }
   result.ms_per_object_frame = object_frames > 0 ? object_ms / double(object_frames) : 0;
   result.peak_rss_mb = PeakRssMb();
+  result.frame_ms = summary.times.frame_ms;
+  result.frame_objects = summary.times.frame_objects;
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "mmvo/pipeline/run_options.h"
 #include "mmvo/pipeline/sequence_run.h"
@@ -23,8 +24,10 @@ struct RunBenchmark {
                                    // in: the cost of one more body in view [ms]
   double peak_rss_mb = 0;          // the process's peak resident memory so far (getrusage; with
                                    // several runs in one process, the largest) [MiB]
+  std::vector<double> frame_ms;    // per frame, the processing stages' time [ms]
+  std::vector<int> frame_objects;  // per frame, the object labels live after it (multi mode)
   // frames, fps, fps_with_reading, ms_per_stage.<stage>, objects_tracked,
-  // ms_per_object_frame, peak_rss_mb
+  // ms_per_object_frame, peak_rss_mb, frame_ms, frame_objects
   nlohmann::json Json() const;
   std::string Table() const;  // stage and ms/frame, then the frames/s line
 };

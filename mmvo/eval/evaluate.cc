@@ -133,6 +133,11 @@ Evaluation Evaluate(const fs::path& dataset, const fs::path& estimate,
   e.frames = int(truth.size());
   e.robot = EvaluateTrajectory(truth, folder.cam0, options.match);
   std::vector<LabelledFrame> frames = ReadFrames(dataset, estimate, truth, e);
+  e.movers_in_view.assign(size_t(e.frames), -1);
+  for (const LabelledFrame& f : frames) {
+    if (f.frame >= 0 && f.frame < e.frames)
+      e.movers_in_view[size_t(f.frame)] = int(f.visible.size());
+  }
   const std::map<int, Trajectory> objects = TruthObjects(dataset);
   MarkMoving(dataset, truth, objects, options.detect, &frames);
   e.segmentation_not_evaluated = NotEvaluatedBecause(frames, estimate, e.frames_with_labels);

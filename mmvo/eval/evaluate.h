@@ -47,6 +47,9 @@ struct Evaluation {
   std::string segmentation_not_evaluated;  // why segmentation is empty, e.g. "no labels/"
   int frames = 0;                          // frames of the dataset
   int frames_with_labels = 0;  // frames with a labels/%06d.txt and a gt/instance_0 image
+  // Per dataset frame: the movers with an instance pixel in its left image; -1 where the dataset
+  // has no instance image for it (written --gt-only). For cost against movers in view.
+  std::vector<int> movers_in_view;
 
   // Table I layout: rows position [m] / rotation [deg], a column for the robot and one per
   // mover ("FAILED" where the run failed), then the segmentation line ("not evaluated (why)"

@@ -56,6 +56,9 @@ TEST(Evaluate, RobotFiguresTableAndJson) {
             std::string::npos)
       << e.Table();
   EXPECT_TRUE(j["segmentation"]["misclassification"].is_null());
+  ASSERT_EQ(e.movers_in_view.size(), size_t(e.frames));
+  for (int count : e.movers_in_view) EXPECT_EQ(count, -1) << "no instance image: not counted";
+  EXPECT_TRUE(j["movers_in_view"][0].is_null());
 }
 
 // The hand-made dataset with instance images: 40 x 30 px, the right half mover 5 (standing at
@@ -109,6 +112,9 @@ TEST(Evaluate, EstimateWithoutLabelsIsNotEvaluatedNeverPerfect) {
   }
   EXPECT_EQ(j["segmentation"]["not_evaluated"], "no labels/");
 
+  // The movers in view come from the instance images alone: mover 5 in every frame.
+  ASSERT_EQ(e.movers_in_view.size(), size_t(e.frames));
+  for (int count : e.movers_in_view) EXPECT_EQ(count, 1);
   // An empty labels/ is no better.
   fs::create_directories(f.estimate / "labels");
   EXPECT_EQ(Evaluate(f.dataset, f.estimate).segmentation_not_evaluated,
@@ -152,6 +158,11 @@ TEST(Evaluate, EstimateWithLabelsHasItsFigures) {
   EXPECT_EQ(j["segmentation"]["features"], 200);
   EXPECT_EQ(j["segmentation"]["frames_to_detect"]["5"], 1);
   EXPECT_TRUE(j["segmentation"]["not_evaluated"].is_null());
+  // Mover 5 fills the right half of every frame's instance image.
+  ASSERT_EQ(e.movers_in_view.size(), 100u);
+  for (int count : e.movers_in_view) EXPECT_EQ(count, 1);
+  ASSERT_EQ(j["movers_in_view"].size(), 100u);
+  EXPECT_EQ(j["movers_in_view"][99], 1);
 }
 
 // A camera at rest (its optical frame the world's) and mover 5 in view 7 m ahead: still until

@@ -171,6 +171,10 @@ std::string Evaluation::Json() const {
     object["failed"] = o.metrics.failed;
     j["objects"].push_back(object);
   }
+  j["movers_in_view"] = nlohmann::json::array();
+  for (const int count : movers_in_view) {
+    j["movers_in_view"].push_back(count < 0 ? nlohmann::json(nullptr) : nlohmann::json(count));
+  }
   nlohmann::json& s = j["segmentation"];
   if (!segmentation) {
     // The same keys, null: no figure rather than a perfect one.

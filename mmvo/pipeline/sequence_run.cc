@@ -288,6 +288,7 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   std::vector<Pose3> ref_from_cam;
   Image8 left, right;
   for (int i = 0; i < frames; ++i) {
+    const double processing_before_ms = summary.times.ProcessingMs();
     auto start = std::chrono::steady_clock::now();
     if (request.images) {
       request.images->Load(i, &left, &right);
@@ -325,6 +326,9 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
     if (request.write) {
       WriteLabels(LabelPath(folder->staging(), i), Labelled(frame, labels.labels));
     }
+    summary.times.frame_ms.push_back(summary.times.ProcessingMs() - processing_before_ms);
+    summary.times.frame_objects.push_back(
+        request.mode == RunMode::kMulti ? int(labeller.LiveObjects().size()) : 0);
     if (request.progress) request.progress(i + 1, frames);
   }
   summary.frames = frames;

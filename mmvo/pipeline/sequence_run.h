@@ -38,7 +38,9 @@ struct TrackingLoss {
 struct StageTimes {
   std::map<std::string, double> total_ms;
   int frames = 0;
-  double ProcessingMs() const;  // all stages but reading the images
+  std::vector<double> frame_ms;    // per frame, the processing stages' time (all but read) [ms]
+  std::vector<int> frame_objects;  // per frame, the object labels live after it (multi mode)
+  double ProcessingMs() const;     // all stages but reading the images
 };
 
 // One object label's odometry over the run (multi mode).

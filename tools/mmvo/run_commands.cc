@@ -67,7 +67,9 @@ CLI::App* AddBenchRunCommand(CLI::App& bench, BenchRunFlags& f) {
                   "(read, detect, describe, stereo, match, pnp, pose, keyframe; in multi mode\n"
                   "also label_match, segmentation, vote, association, objects), frames,\n"
                   "objects_tracked, ms_per_object_frame (the objects' odometry per body and\n"
-                  "frame it was live in), peak_rss_mb (the process's peak memory)");
+                  "frame it was live in), peak_rss_mb (the process's peak memory), and per\n"
+                  "frame frame_ms (its processing time) and frame_objects (the object labels\n"
+                  "live after it)");
   return cmd;
 }
 
