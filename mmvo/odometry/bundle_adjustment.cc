@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmvo/odometry/pose_bundle.h"
 #include "mmvo/odometry/schur_bundle.h"
 
 namespace mmvo {
@@ -47,6 +48,25 @@ ceres::CostFunction* PoseCost(const StereoRig& rig, const PoseObservation& obs, 
 ceres::CostFunction* BundleCost(const StereoRig& rig, const Measurement& m, double sigma) {
   if (m.u_right >= 0) return new ReprojectionCost<3>(rig, m, sigma);
   return new ReprojectionCost<2>(rig, m, sigma);
+}
+
+// Motion-only BA by Ceres' DENSE_QR: the reference for SolvePoseOnly.
+void SolvePoseCeres(const StereoRig& rig, const BundleAdjustmentOptions& o,
+                    const std::vector<PoseObservation>& observations,
+                    const std::vector<bool>& active, const PosePrior* prior, Pose3* cam_from_ref) {
+  PoseParameters pose = ToParameters(*cam_from_ref);
+  ceres::Problem problem(FastProblem());
+  problem.AddParameterBlock(pose.data(), 7, new PoseManifold);
+  for (size_t i = 0; i < observations.size(); ++i) {
+    if (!active[i]) continue;
+    problem.AddResidualBlock(
+        PoseCost(rig, observations[i], o.pixel_sigma_px),
+        new ceres::HuberLoss(std::sqrt(Threshold(o, observations[i].measurement))), pose.data());
+  }
+  if (prior) AddPosePrior(*prior, pose.data(), &problem);
+  ceres::Solver::Summary summary;
+  ceres::Solve(QuietOptions(o.pose_iterations, ceres::DENSE_QR), &problem, &summary);
+  if (summary.IsSolutionUsable()) *cam_from_ref = FromParameters(pose);
 }
 
 // Local BA by Ceres' DENSE_SCHUR: the reference for SolveLocalBundleSchur.
@@ -92,8 +112,8 @@ std::string BundleAdjustmentOptions::Check() const {
   if (pose_iterations < 1 || pose_rounds < 1 || local_iterations < 1) {
     return "iterations and rounds must be >= 1";
   }
-  if (local_solver != "schur" && local_solver != "ceres") {
-    return "local_solver must be schur or ceres, not '" + local_solver + "'";
+  if (solver != "mmvo" && solver != "ceres") {
+    return "solver must be mmvo or ceres, not '" + solver + "'";
   }
   return "";
 }
@@ -105,22 +125,18 @@ std::vector<bool> OptimizePose(const StereoRig& rig,
   std::vector<bool> inlier(observations.size(), true);
   if (observations.size() < 3) return inlier;
   for (int round = 0; round < o.pose_rounds; ++round) {
-    PoseParameters pose = ToParameters(*cam_from_ref);
-    ceres::Problem problem(FastProblem());
-    problem.AddParameterBlock(pose.data(), 7, new PoseManifold);
+    // A point behind the start pose has no residual there (Ceres would refuse to start).
+    int active = 0;
     for (size_t i = 0; i < observations.size(); ++i) {
-      // A point behind the start pose has no residual there, and Ceres would refuse to start.
       if (inlier[i] && !InFront(*cam_from_ref, observations[i].point_ref)) inlier[i] = false;
-      if (!inlier[i]) continue;
-      problem.AddResidualBlock(
-          PoseCost(rig, observations[i], o.pixel_sigma_px),
-          new ceres::HuberLoss(std::sqrt(Threshold(o, observations[i].measurement))), pose.data());
+      active += inlier[i];
     }
-    if (problem.NumResidualBlocks() < 3) break;
-    if (prior) AddPosePrior(*prior, pose.data(), &problem);
-    ceres::Solver::Summary summary;
-    ceres::Solve(QuietOptions(o.pose_iterations, ceres::DENSE_QR), &problem, &summary);
-    if (summary.IsSolutionUsable()) *cam_from_ref = FromParameters(pose);
+    if (active < 3) break;
+    if (o.solver == "mmvo") {
+      SolvePoseOnly(rig, o, observations, inlier, prior, cam_from_ref);
+    } else {
+      SolvePoseCeres(rig, o, observations, inlier, prior, cam_from_ref);
+    }
     for (size_t i = 0; i < observations.size(); ++i) {
       const PoseObservation& obs = observations[i];
       inlier[i] = ObservationChi2(rig, obs.measurement, o.pixel_sigma_px, *cam_from_ref,
@@ -142,7 +158,7 @@ std::vector<bool> OptimizeLocalBundle(const StereoRig& rig, const BundleAdjustme
     active[i] =
         InFront(bundle->cam_from_ref[size_t(obs.camera)], bundle->points_ref[size_t(obs.point)]);
   }
-  if (o.local_solver == "schur") {
+  if (o.solver == "mmvo") {
     SolveLocalBundleSchur(rig, o, active, bundle);
   } else {
     SolveLocalBundleCeres(rig, o, active, bundle);

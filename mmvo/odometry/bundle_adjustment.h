@@ -18,9 +18,10 @@ struct BundleAdjustmentOptions {
   int pose_iterations = 10;     // Levenberg-Marquardt iterations per motion-only round
   int pose_rounds = 2;          // rounds of optimise, classify, drop outliers
   int local_iterations = 5;     // Levenberg-Marquardt iterations of local BA
-  // Local BA's solver: "schur" (ours, schur_bundle.h) or "ceres" (Ceres' DENSE_SCHUR, the
-  // same model; the reference the tests hold ours to).
-  std::string local_solver = "schur";
+  // The solvers of both: "mmvo" (ours: pose_bundle.h for motion-only BA, schur_bundle.h for
+  // local BA) or "ceres" (Ceres' DENSE_QR and DENSE_SCHUR on the same model; the reference
+  // the tests hold ours to).
+  std::string solver = "mmvo";
   std::string Check() const;
 };
 

@@ -15,25 +15,8 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Mat63 = Eigen::Matrix<double, 6, 3>;
 
-// Ceres' Levenberg-Marquardt constants: the start and bounds of the damping (the inverse of its
-// trust-region radius), the least gain ratio of an accepted step, the floor of the diagonal.
-constexpr double kInitialDamping = 1e-4;
-constexpr double kMinDamping = 1e-16;
-constexpr double kMinGainRatio = 1e-3;
-constexpr double kFunctionTolerance = 1e-6;   // on the cost change, relative to the cost
-constexpr double kParameterTolerance = 1e-8;  // on the step, relative to the parameters' norm
+// The floor of the diagonal in the damping (Ceres' min_lm_diagonal).
 constexpr double kMinDiagonal = 1e-6;
-
-// Huber's loss of a squared norm s with threshold d2 (on s), and its slope: the weight of the
-// observation's normal equations.
-struct Robust {
-  double rho = 0, weight = 1;
-};
-Robust Huber(double s, double d2) {
-  if (s <= d2) return {s, 1.0};
-  const double root = std::sqrt(s * d2);
-  return {2 * root - d2, d2 / root};
-}
 
 struct State {
   std::vector<Mat3> rotation;  // per camera, cam_from_ref
@@ -104,7 +87,7 @@ bool AddObservation(const StereoRig& rig, const Layout& layout, const LocalBundl
                                f >= 0 ? &d_pose : nullptr, &d_point)) {
     return false;
   }
-  const Robust robust = Huber(r.squaredNorm(), layout.threshold[size_t(i)]);
+  const HuberWeight robust = Huber(r.squaredNorm(), layout.threshold[size_t(i)]);
   lin->cost += 0.5 * robust.rho;
   const Eigen::Matrix<double, 3, N> point_t = robust.weight * d_point.transpose();
   lin->point_hessian[k].noalias() += point_t * d_point;
@@ -148,7 +131,7 @@ double AddPrior(const LocalBundle& bundle, const Layout& layout, const State& st
   double* jacobians[1] = {jacobian.data()};
   PosePriorCost(bundle.prior).Evaluate(parameters, r.data(), lin ? jacobians : nullptr);
   const double huber = bundle.prior.huber_sigmas;
-  const Robust robust = Huber(r.squaredNorm(), huber * huber);
+  const HuberWeight robust = Huber(r.squaredNorm(), huber * huber);
   if (lin) {
     const Eigen::Matrix<double, 6, 6> d_pose = jacobian.leftCols<6>();
     const size_t f = size_t(layout.free_of_camera[size_t(c)]);
@@ -315,60 +298,55 @@ State Moved(const Layout& layout, const State& state, const Step& step) {
   return moved;
 }
 
+// The bundle as LevenbergMarquardt's problem.
+struct SchurProblem {
+  using State = mmvo::State;
+  using Linearisation = mmvo::Linearisation;
+  using Step = mmvo::Step;
+  const StereoRig& rig;
+  const Layout& layout;
+  const LocalBundle& bundle;
+  std::vector<bool> active_points;  // points with an observation
+
+  std::optional<Linearisation> Linearise(const State& state) const {
+    return mmvo::Linearise(rig, layout, bundle, state);
+  }
+  std::optional<Step> Solve(const Linearisation& lin, double mu) const {
+    return SolveDamped(layout, bundle, lin, mu);
+  }
+  double ModelDecrease(const Linearisation& lin, const Step& step, double mu) const {
+    return mmvo::ModelDecrease(lin, step, mu);
+  }
+  State Moved(const State& state, const Step& step) const {
+    return mmvo::Moved(layout, state, step);
+  }
+  std::optional<double> Cost(const State& state) const {
+    return mmvo::Cost(rig, layout, bundle, state);
+  }
+  double StepNorm(const Step& step) const { return mmvo::StepNorm(step); }
+  double StateNorm(const State& state) const {
+    return mmvo::StateNorm(layout, state, active_points);
+  }
+};
+
 }  // namespace
 
 SchurSolveSummary SolveLocalBundleSchur(const StereoRig& rig,
                                         const BundleAdjustmentOptions& options,
                                         const std::vector<bool>& active, LocalBundle* bundle) {
   const Layout layout = MakeLayout(options, active, *bundle);
-  SchurSolveSummary summary;
-  if (layout.point_obs.empty()) return summary;  // nothing measured: nothing to move
+  if (layout.point_obs.empty()) return {};  // nothing measured: nothing to move
   State state;
   for (const Pose3& pose : bundle->cam_from_ref) {
     state.rotation.push_back(pose.linear());
     state.translation.push_back(pose.translation());
   }
   state.points = bundle->points_ref;
-  std::optional<Linearisation> lin = Linearise(rig, layout, *bundle, state);
-  if (!lin) return summary;  // a point behind its camera at the start: left as it came
-  summary.initial_cost = summary.final_cost = lin->cost;
-  std::vector<bool> active_points(state.points.size());
+  SchurProblem problem{rig, layout, *bundle, std::vector<bool>(state.points.size())};
   for (size_t k = 0; k < state.points.size(); ++k) {
-    active_points[k] = layout.point_start[k + 1] > layout.point_start[k];
+    problem.active_points[k] = layout.point_start[k + 1] > layout.point_start[k];
   }
-  double mu = kInitialDamping, growth = 2;
-  for (int iteration = 0; iteration < options.local_iterations; ++iteration) {
-    ++summary.iterations;
-    const std::optional<Step> step = SolveDamped(layout, *bundle, *lin, mu);
-    const double model_decrease = step ? ModelDecrease(*lin, *step, mu) : 0;
-    std::optional<State> trial;
-    std::optional<double> trial_cost;
-    if (step && model_decrease > 0) {
-      trial = Moved(layout, state, *step);
-      trial_cost = Cost(rig, layout, *bundle, *trial);
-    }
-    // Ceres' order: a step too short, or one that changes the cost by too little, ends the
-    // solve without being taken; then the gain ratio decides.
-    if (step && StepNorm(*step) <= kParameterTolerance * (StateNorm(layout, state, active_points) +
-                                                          kParameterTolerance)) {
-      break;
-    }
-    if (trial_cost && std::abs(lin->cost - *trial_cost) <= kFunctionTolerance * lin->cost) break;
-    const double gain = trial_cost ? (lin->cost - *trial_cost) / model_decrease : 0;
-    if (!trial_cost || gain <= kMinGainRatio) {
-      mu *= growth, growth *= 2;  // refused: a shorter, more gradient-like step
-      continue;
-    }
-    ++summary.accepted;
-    state = std::move(*trial);
-    summary.final_cost = *trial_cost;
-    mu = std::max(kMinDamping, mu * std::max(1.0 / 3, 1 - std::pow(2 * gain - 1, 3)));
-    growth = 2;
-    if (iteration + 1 < options.local_iterations) {
-      lin = Linearise(rig, layout, *bundle, state);
-      if (!lin) break;  // cannot happen: the trial cost evaluated every residual
-    }
-  }
+  const LmSummary summary = LevenbergMarquardt(problem, options.local_iterations, &state);
   for (size_t c = 0; c < state.rotation.size(); ++c) {
     if (layout.free_of_camera[c] < 0) continue;
     const Eigen::Quaterniond q = Eigen::Quaterniond(state.rotation[c]).normalized();

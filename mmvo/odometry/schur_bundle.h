@@ -5,21 +5,17 @@
 // template specialisation for 3-row residuals on 6-dof poses, and its dynamic-size eliminator
 // and per-solve problem setup took four times as long per key frame (docs/performance.md).
 // The model is Ceres': Huber by reweighting (the residual and Jacobian scaled by the root of
-// the loss' slope), a diagonal Levenberg-Marquardt damping with Ceres' trust-region update and
-// start, the same stopping tolerance on the cost.
+// the loss' slope), and Ceres' Levenberg-Marquardt loop (levenberg_marquardt.h).
 #pragma once
 
 #include <vector>
 
 #include "mmvo/odometry/bundle_adjustment.h"
+#include "mmvo/odometry/levenberg_marquardt.h"
 
 namespace mmvo {
 
-struct SchurSolveSummary {
-  int iterations = 0;                       // linear solves (accepted steps and refused ones)
-  int accepted = 0;                         // steps that lowered the cost
-  double initial_cost = 0, final_cost = 0;  // half the sum of the robustified squares
-};
+using SchurSolveSummary = LmSummary;
 
 // Refines the free poses and the points of `bundle` in place over `options.local_iterations`
 // iterations at most, from the observations flagged in `active` (one flag per observation;

@@ -67,7 +67,7 @@ TEST_P(SchurBundle, TakesCeresStepsToRoundOff) {
     options.local_iterations = iterations;
     LocalBundle ours = NoisyBundle(rig, GetParam()), ceres = ours;
     const std::vector<bool> ours_inlier = OptimizeLocalBundle(rig, options, &ours);
-    options.local_solver = "ceres";
+    options.solver = "ceres";
     const std::vector<bool> ceres_inlier = OptimizeLocalBundle(rig, options, &ceres);
     for (size_t c = 0; c < ours.cam_from_ref.size(); ++c) {
       EXPECT_LT(PoseDistance(ours.cam_from_ref[c], ceres.cam_from_ref[c]), 1e-10)
@@ -135,10 +135,10 @@ TEST(SolveLocalBundleSchur, ABundleWithoutObservationsIsLeftAsItCame) {
   EXPECT_EQ(bundle.points_ref, start.points_ref);
 }
 
-TEST(BundleAdjustmentOptions, AnUnknownLocalSolverIsRejected) {
+TEST(BundleAdjustmentOptions, AnUnknownSolverIsRejected) {
   BundleAdjustmentOptions o;
-  o.local_solver = "cholmod";
-  EXPECT_NE(o.Check().find("local_solver"), std::string::npos) << o.Check();
+  o.solver = "cholmod";
+  EXPECT_NE(o.Check().find("solver must be mmvo or ceres"), std::string::npos) << o.Check();
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ void AddOdometryFields(const std::string& prefix, OdometryOptions& d, FieldList*
       {prefix + "adjustment.pose_iterations", &d.adjustment.pose_iterations},
       {prefix + "adjustment.pose_rounds", &d.adjustment.pose_rounds},
       {prefix + "adjustment.local_iterations", &d.adjustment.local_iterations},
-      {prefix + "adjustment.local_solver", &d.adjustment.local_solver},
+      {prefix + "adjustment.solver", &d.adjustment.solver},
       {prefix + "map.window_keyframes", &d.map.window_keyframes},
       {prefix + "map.retained_keyframes", &d.map.retained_keyframes},
       {prefix + "map.min_depth_m", &d.map.min_depth_m},
