@@ -7,14 +7,10 @@
 #include <optional>
 
 #include "mmvo/geometry/pose.h"
+#include "mmvo/odometry/bundle_terms.h"
 
 namespace mmvo {
 namespace {
-
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-
-constexpr double kMinDiagonal = 1e-6;  // the floor of the damping's diagonal (Ceres')
 
 struct PoseProblem {
   struct State {
@@ -62,19 +58,8 @@ struct PoseProblem {
 
   double AddPrior(const State& state, Linearisation* lin) const {
     if (!prior) return 0;
-    const PoseParameters pose = ToParameters(MakePose(state.rotation, state.translation));
-    const double* parameters[1] = {pose.data()};
-    Vec6 r;
-    Eigen::Matrix<double, 6, 7, Eigen::RowMajor> jacobian;
-    double* jacobians[1] = {jacobian.data()};
-    PosePriorCost(*prior).Evaluate(parameters, r.data(), lin ? jacobians : nullptr);
-    const HuberWeight robust = Huber(r.squaredNorm(), prior->huber_sigmas * prior->huber_sigmas);
-    if (lin) {
-      const Mat6 d_pose = jacobian.leftCols<6>();
-      lin->hessian.noalias() += robust.weight * d_pose.transpose() * d_pose;
-      lin->gradient.noalias() += robust.weight * d_pose.transpose() * r;
-    }
-    return 0.5 * robust.rho;
+    return AddPriorTerm(*prior, state.rotation, state.translation, lin ? &lin->hessian : nullptr,
+                        lin ? &lin->gradient : nullptr);
   }
 
   // The cost at `state`, and with `lin` the normal equations; none behind a camera.
@@ -98,28 +83,18 @@ struct PoseProblem {
   }
   std::optional<double> Cost(const State& state) const { return Evaluate(state, nullptr); }
   std::optional<Step> Solve(const Linearisation& lin, double mu) const {
-    Mat6 damped = lin.hessian;
-    for (int d = 0; d < 6; ++d) damped(d, d) += mu * std::max(lin.hessian(d, d), kMinDiagonal);
-    const Eigen::LLT<Mat6> llt(damped);
+    const Eigen::LLT<Mat6> llt(Damped<6>(lin.hessian, mu));
     if (llt.info() != Eigen::Success) return std::nullopt;
     return Step(llt.solve(-lin.gradient));
   }
   double ModelDecrease(const Linearisation& lin, const Step& step, double mu) const {
-    double damping = 0;
-    for (int d = 0; d < 6; ++d) {
-      damping += mu * std::max(lin.hessian(d, d), kMinDiagonal) * step(d) * step(d);
-    }
-    return 0.5 * (damping - lin.gradient.dot(step));
+    double decrease = 0;
+    AddModelDecrease<6>(lin.hessian, lin.gradient, step, mu, &decrease);
+    return 0.5 * decrease;
   }
-  // t' = t + dt, R' = Exp(dw) R (PoseManifold's update).
   State Moved(const State& state, const Step& step) const {
     State moved = state;
-    moved.translation += step.head<3>();
-    const Vec3 w = step.tail<3>();
-    const double angle = w.norm();
-    if (angle > 0) {
-      moved.rotation = Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() * state.rotation;
-    }
+    StepPose(step, &moved.rotation, &moved.translation);
     return moved;
   }
   double StepNorm(const Step& step) const { return step.norm(); }

@@ -7,16 +7,12 @@
 #include <optional>
 
 #include "mmvo/geometry/pose.h"
+#include "mmvo/odometry/bundle_terms.h"
 
 namespace mmvo {
 namespace {
 
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Mat63 = Eigen::Matrix<double, 6, 3>;
-
-// The floor of the diagonal in the damping (Ceres' min_lm_diagonal).
-constexpr double kMinDiagonal = 1e-6;
 
 struct State {
   std::vector<Mat3> rotation;  // per camera, cam_from_ref
@@ -115,30 +111,15 @@ std::optional<double> ObservationRho(const StereoRig& rig, const Layout& layout,
   return Huber(r.squaredNorm(), threshold).rho;
 }
 
-Pose3 PoseOf(const State& state, size_t c) {
-  return MakePose(state.rotation[c], state.translation[c]);
-}
-
 // The prior's robustified residual, and with `lin` its normal equations.
 double AddPrior(const LocalBundle& bundle, const Layout& layout, const State& state,
                 Linearisation* lin) {
   const int c = bundle.prior_camera;
   if (c < 0 || c >= int(bundle.fixed.size()) || layout.free_of_camera[size_t(c)] < 0) return 0;
-  const PoseParameters pose = ToParameters(PoseOf(state, size_t(c)));
-  const double* parameters[1] = {pose.data()};
-  Vec6 r;
-  Eigen::Matrix<double, 6, 7, Eigen::RowMajor> jacobian;
-  double* jacobians[1] = {jacobian.data()};
-  PosePriorCost(bundle.prior).Evaluate(parameters, r.data(), lin ? jacobians : nullptr);
-  const double huber = bundle.prior.huber_sigmas;
-  const HuberWeight robust = Huber(r.squaredNorm(), huber * huber);
-  if (lin) {
-    const Eigen::Matrix<double, 6, 6> d_pose = jacobian.leftCols<6>();
-    const size_t f = size_t(layout.free_of_camera[size_t(c)]);
-    lin->pose_hessian[f].noalias() += robust.weight * d_pose.transpose() * d_pose;
-    lin->pose_gradient[f].noalias() += robust.weight * d_pose.transpose() * r;
-  }
-  return 0.5 * robust.rho;
+  const size_t f = size_t(layout.free_of_camera[size_t(c)]);
+  return AddPriorTerm(bundle.prior, state.rotation[size_t(c)], state.translation[size_t(c)],
+                      lin ? &lin->pose_hessian[f] : nullptr,
+                      lin ? &lin->pose_gradient[f] : nullptr);
 }
 
 std::optional<Linearisation> Linearise(const StereoRig& rig, const Layout& layout,
@@ -173,13 +154,6 @@ std::optional<double> Cost(const StereoRig& rig, const Layout& layout, const Loc
     cost += 0.5 * *rho;
   }
   return cost + AddPrior(bundle, layout, state, nullptr);
-}
-
-template <int D>
-Eigen::Matrix<double, D, D> Damped(const Eigen::Matrix<double, D, D>& h, double mu) {
-  Eigen::Matrix<double, D, D> damped = h;
-  for (int d = 0; d < D; ++d) damped(d, d) += mu * std::max(h(d, d), kMinDiagonal);
-  return damped;
 }
 
 // Solves (H + mu diag H) step = -g with the points eliminated; none when the reduced system
@@ -243,18 +217,10 @@ std::optional<Step> SolveDamped(const Layout& layout, const LocalBundle& bundle,
 double ModelDecrease(const Linearisation& lin, const Step& step, double mu) {
   double decrease = 0;
   for (size_t f = 0; f < step.pose.size(); ++f) {
-    const Mat6& h = lin.pose_hessian[f];
-    for (int d = 0; d < 6; ++d) {
-      decrease += mu * std::max(h(d, d), kMinDiagonal) * step.pose[f](d) * step.pose[f](d);
-    }
-    decrease -= lin.pose_gradient[f].dot(step.pose[f]);
+    AddModelDecrease<6>(lin.pose_hessian[f], lin.pose_gradient[f], step.pose[f], mu, &decrease);
   }
   for (size_t k = 0; k < step.point.size(); ++k) {
-    const Mat3& h = lin.point_hessian[k];
-    for (int d = 0; d < 3; ++d) {
-      decrease += mu * std::max(h(d, d), kMinDiagonal) * step.point[k](d) * step.point[k](d);
-    }
-    decrease -= lin.point_gradient[k].dot(step.point[k]);
+    AddModelDecrease<3>(lin.point_hessian[k], lin.point_gradient[k], step.point[k], mu, &decrease);
   }
   return 0.5 * decrease;
 }
@@ -285,14 +251,7 @@ State Moved(const Layout& layout, const State& state, const Step& step) {
   for (size_t c = 0; c < state.rotation.size(); ++c) {
     const int f = layout.free_of_camera[c];
     if (f < 0) continue;
-    const Vec6& d = step.pose[size_t(f)];
-    moved.translation[c] += d.head<3>();
-    const Vec3 w = d.tail<3>();
-    const double angle = w.norm();
-    if (angle > 0) {
-      moved.rotation[c] =
-          Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() * state.rotation[c];
-    }
+    StepPose(step.pose[size_t(f)], &moved.rotation[c], &moved.translation[c]);
   }
   for (size_t k = 0; k < state.points.size(); ++k) moved.points[k] += step.point[k];
   return moved;
