@@ -96,29 +96,20 @@ void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
 
 // The first 10 s of sequence V: the box rotating in place (mover 2) 6 m ahead, the box on the
 // square track (mover 1) receding at 6.7-7.6 m, then crossing. The robot's and the
-// segmentation's bounds are the acceptance's. Of the objects' acceptance (issue 16: 0.08 m,
-// 0.05 m, 1.5 deg, 90 %), only the spinner's position and coverage are met on this stretch;
-// the other bounds guard today's figures (spinner: offset 0.041 m, rotation 4.9 deg; runner:
-// position 0.095 m, offset 0.071 m, rotation 14.6 deg, coverage after detection 84 %) against
-// regression, and move towards the acceptance as the method improves. The runner's rotation was
-// set by the quarter turn its axes were continued by across its gap (85 deg, and 31 deg since
-// the gap turn); since its path gives its first seconds their heading, 14.6 deg. The runner is
-// detected 62 frames after its motion shows, at frame 64 as it turns its first corner (issue
-// 15's bound is 30; docs/tracking.md); the detection bound here guards that figure too.
+// segmentation's bounds are the acceptance's, detection too (issue 15: within 30 frames of the
+// motion showing; the runner's shows at frame 64, as it turns its first corner). The objects'
+// acceptance (issue 16: 0.08 m, 0.05 m, 1.5 deg, 90 % after detection) holds on this stretch
+// but for the spinner's rotation (3.4 deg) and the runner's position (0.114 m; its offset is
+// 0.016 m: the origin is off, not the tracking); those two bounds guard today's figures
+// against regression.
 TEST(Gate, ObjectsOfSequenceFive) {
   const Evaluation e = SimulateRunEvaluate("scenarios/paper/seq5_forward_back_two_boxes.yaml", 300);
-  Bounds b;
-  b.max_frames_to_detect = 70;
-  ExpectWithinBounds(e, b);
-  ObjectBounds spinner;
-  spinner.max_offset_position_m = 0.06;
-  spinner.max_rotation_deg = 7;  // 4.9 deg with the faces' heading (8.6 deg before it)
+  ExpectWithinBounds(e, Bounds{});
+  ObjectBounds spinner;  // 0.018 m, offset 0.016 m, 3.4 deg, 100 % after detection
+  spinner.max_rotation_deg = 7;
   ExpectObjectWithin(e, 2, spinner);
-  ObjectBounds runner;
+  ObjectBounds runner;  // 0.114 m, offset 0.016 m, 1.3 deg, 100 % after detection
   runner.max_position_m = 0.15;
-  runner.max_offset_position_m = 0.1;
-  runner.max_rotation_deg = 25;
-  runner.min_coverage_after_detection = 0.75;
   ExpectObjectWithin(e, 1, runner);
 }
 

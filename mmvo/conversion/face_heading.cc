@@ -3,6 +3,7 @@
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace mmvo {
 double WrapQuarter(double angle) {
@@ -38,6 +39,13 @@ std::optional<FaceHeading> MeasureFaceHeading(const std::vector<Vec3>& points_wo
 
 double NearestQuarter(double angle, double reference) {
   return reference + WrapQuarter(angle - reference);
+}
+
+double NearestQuarterToRecent(double angle, std::vector<double> recent) {
+  if (recent.empty()) throw std::invalid_argument("NearestQuarterToRecent: no recent offsets");
+  const auto middle = recent.begin() + std::ptrdiff_t(recent.size() / 2);
+  std::nth_element(recent.begin(), middle, recent.end());
+  return NearestQuarter(angle, *middle);
 }
 
 double HeadingOffset(const Mat3& world_R_object, const FaceHeading& faces, const Vec3& up) {

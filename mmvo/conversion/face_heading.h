@@ -43,6 +43,15 @@ double WrapQuarter(double angle);
 // sequence of offsets is continued past a quarter turn's ambiguity.
 double NearestQuarter(double angle, double reference);
 
+// `angle` continued from the recent offsets (non-empty, already continued): the multiple of a
+// quarter turn that brings it nearest their median. With the last offset alone as the
+// reference, one stray offset near an eighth of a turn flips every offset after it by a quarter
+// turn; the median follows a drift of the odometry and ignores a stray.
+double NearestQuarterToRecent(double angle, std::vector<double> recent);
+
+// How many recent offsets NearestQuarterToRecent continues a series from.
+inline constexpr size_t kQuarterUnwrapWindow = 5;
+
 // One frame's offset: its time, and the offset with its standard deviation where measured.
 struct OffsetSample {
   double time_s = 0;

@@ -191,6 +191,39 @@ TEST(FaceHeading, AnOffsetIsContinuedPastAQuarterTurn) {
   EXPECT_NEAR(NearestQuarter(44 * kDeg, -44 * kDeg) / kDeg, -46, 1e-9);
 }
 
+// An offset series continued sample by sample, as ObjectTrack::OffsetSamples does.
+std::vector<double> ContinueSeries(const std::vector<double>& measured_deg) {
+  std::vector<double> recent, out;
+  for (double m : measured_deg) {
+    double a = WrapQuarter(m * kDeg);
+    if (!recent.empty()) a = NearestQuarterToRecent(a, recent);
+    recent.push_back(a);
+    if (recent.size() > kQuarterUnwrapWindow) recent.erase(recent.begin());
+    out.push_back(a / kDeg);
+  }
+  return out;
+}
+
+TEST(FaceHeading, OneStrayNearAnEighthTurnFlipsNothing) {
+  // Faces at -3 deg with one stray measured at -42.5. From the last offset alone (7), the
+  // stray would read +47.5 and the -1 after it 89 (nearer 47.5 than -1 is), and so would every
+  // later one: a quarter turn the body never made. From the recent median (-3) it reads -42.5.
+  const std::vector<double> out = ContinueSeries({-3, -4, 7, -42.5, -1, -2, -3, -1});
+  EXPECT_NEAR(out[3], -42.5, 1e-9);
+  const std::vector<double> after = {-1, -2, -3, -1};
+  for (size_t i = 0; i < after.size(); ++i) EXPECT_NEAR(out[4 + i], after[i], 1e-9) << i;
+}
+
+TEST(FaceHeading, ADriftPastAnEighthTurnIsFollowed) {
+  // The odometry's turn drifts by 3 deg per sample for 60 samples: 180 deg in all, read
+  // through the quarter-turn wrap.
+  std::vector<double> measured;
+  for (int i = 0; i <= 60; ++i) measured.push_back(3.0 * i);
+  const std::vector<double> out = ContinueSeries(measured);
+  for (size_t i = 0; i < out.size(); ++i) EXPECT_NEAR(out[i], 3.0 * double(i), 1e-9) << i;
+  EXPECT_THROW(NearestQuarterToRecent(0, {}), std::invalid_argument);
+}
+
 TEST(FaceHeading, TurnAboutKeepsThePivot) {
   Pose3 pose = Pose3::Identity();
   pose.translation() = Vec3(2, 0, 1);

@@ -71,6 +71,7 @@ std::string ObjectTrackOptions::Check() const {
   if (std::string e = origin.Check(); !e.empty()) return "origin: " + e;
   if (std::string e = relocalise_pnp.Check(); !e.empty()) return "relocalise_pnp: " + e;
   if (min_features < odometry.min_inliers) return "min_features must be >= odometry.min_inliers";
+  if (!(start_max_sigma_z_m >= 0)) return "start_max_sigma_z_m must be >= 0";
   if (min_segment_poses < 1) return "min_segment_poses must be >= 1";
   if (min_landmark_found < 1) return "min_landmark_found must be >= 1";
   if (relocalise_max_distance < 0 || relocalise_max_distance > 256) {
@@ -232,6 +233,16 @@ int ObjectTrack::GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>*
   return gated;
 }
 
+bool ObjectTrack::NearEnoughToStart(const StereoFrame& frame,
+                                    const std::vector<uint8_t>& usable) const {
+  if (options_.start_max_sigma_z_m <= 0) return true;
+  std::vector<double> sigma;
+  for (size_t f = 0; f < frame.features.size(); ++f) {
+    if (usable[f] && frame.features[f].HasStereo()) sigma.push_back(frame.features[f].sigma_z_m);
+  }
+  return !sigma.empty() && QuantileInPlace(sigma, 0.5) <= options_.start_max_sigma_z_m;
+}
+
 std::vector<Vec3> ObjectTrack::Points(const Segment& segment) const {
   std::vector<Vec3> points;
   points.reserve(segment.landmarks.size());
@@ -301,6 +312,10 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
     // on a few frames' points.
     if (segments_.empty() ||
         (!anchored_ && (failed_attempts_ >= options_.relocalise_attempts || LastSegmentShort()))) {
+      if (!NearEnoughToStart(frame, usable)) {
+        anchored_ = false;
+        return false;
+      }
       StartSegment(floor_in_cam);
     }
     StereoOdometry& odometry = *segments_.back().odometry;
@@ -383,7 +398,7 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
   const double min_sigma = options_.face_heading_min_sigma_deg * M_PI / 180;
   const double min_travel_sigma = options_.travel_heading_min_sigma_deg * M_PI / 180;
   std::vector<OffsetSample> samples;
-  std::optional<double> last_offset;
+  std::vector<double> recent_offsets;  // the last kQuarterUnwrapWindow offsets, continued
   for (size_t i = first; i < end; ++i) {
     const Pose3& pose = trajectory[i].pose;
     const ObjectPose& tracked = poses_[pose_index[i]];
@@ -404,9 +419,14 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
       if (travel) sample.offset_rad = travel->offset_rad, sample.sigma_rad = travel->sigma_rad;
     }
     if (sample.offset_rad) {
-      // Continued from the last offset: the odometry may drift past an eighth of a turn.
-      if (last_offset) sample.offset_rad = NearestQuarter(*sample.offset_rad, *last_offset);
-      last_offset = sample.offset_rad;
+      // Continued from the recent offsets: the odometry may drift past an eighth of a turn.
+      if (!recent_offsets.empty()) {
+        sample.offset_rad = NearestQuarterToRecent(*sample.offset_rad, recent_offsets);
+      }
+      recent_offsets.push_back(*sample.offset_rad);
+      if (recent_offsets.size() > kQuarterUnwrapWindow) {
+        recent_offsets.erase(recent_offsets.begin());
+      }
     }
     samples.push_back(sample);
   }

@@ -26,7 +26,12 @@ OdometryOptions ObjectOdometryDefaults();
 
 struct ObjectTrackOptions {
   OdometryOptions odometry = ObjectOdometryDefaults();
-  int min_features = 10;       // a frame with fewer features of the label is a gap
+  int min_features = 10;  // a frame with fewer features of the label is a gap
+  // A segment starts only on a frame where the median depth sigma of the label's stereo
+  // features is at most this: a body's map begun far away blurs its box and tilts its odometry
+  // for the whole segment (0.1 m: 4.1 m away on the paper's rig, 0.12 m baseline, 350 px, 0.25
+  // px disparity sigma). Before, the label is tracked as a gap. 0: anywhere [m].
+  double start_max_sigma_z_m = 0.1;
   int min_segment_poses = 10;  // offline, a segment with fewer poses is left out: its origin and
                                // axes rest on a few frames' points (online: all are kept)
   double gate_margin_m = 1.5;  // a feature of the label whose stereo point lies farther than this
@@ -180,6 +185,8 @@ class ObjectTrack {
   // Clears the usable flags of the features too far from the body (gate_margin_m); returns
   // how many.
   int GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>* usable) const;
+  // Whether the label's features are near enough to start a segment (start_max_sigma_z_m).
+  bool NearEnoughToStart(const StereoFrame& frame, const std::vector<uint8_t>& usable) const;
   // Whether a pose found again (ref_from_cam) tilts the body farther than
   // on_floor_max_tilt_deg from its segment's start (with on_floor and a floor).
   bool TiltsOffTheFloor(const Pose3& ref_from_cam, const Pose3& world_from_cam) const;

@@ -512,6 +512,34 @@ TEST(ObjectTrack, ABodyFoundAgainTippedOverStartsASegmentOfItsOwn) {
   }
 }
 
+TEST(ObjectTrack, ASegmentStartsOnlyWhereTheDepthIsSureEnough) {
+  // The first 10 frames' depths are taken as sure to 0.5 m only (a body far away): with the
+  // default start_max_sigma_z_m they are gaps, and the one segment starts at frame 10; with 0
+  // it starts at frame 0.
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  ObjectTrackOptions anywhere;
+  anywhere.start_max_sigma_z_m = 0;
+  ObjectTrack near(StereoRig{}, ObjectTrackOptions{}), far(StereoRig{}, anywhere);
+  for (int i = 0; i < 30; ++i) {
+    Scene s = Observe(corridor, boxes, {0.0}, i);
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) {
+      usable[f] = s.labels[f] == 1;
+      if (usable[f] && i < 10) s.frame.features[f].sigma_z_m = 0.5;
+    }
+    EXPECT_EQ(near.Track(s.frame, usable, CameraPose(i), FloorInCam(i)), i >= 10) << i;
+    EXPECT_TRUE(far.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) << i;
+  }
+  EXPECT_EQ(near.stats().segments, 1);
+  EXPECT_EQ(near.stats().first_frame, 10);
+  EXPECT_EQ(near.stats().gaps, 0) << "no segment yet: the frames before are not its gaps";
+  EXPECT_EQ(far.stats().first_frame, 0);
+  ObjectTrackOptions bad;
+  bad.start_max_sigma_z_m = -0.1;
+  EXPECT_NE(bad.Check().find("start_max_sigma_z_m"), std::string::npos);
+}
+
 TEST(ObjectTrackOptions, BadValuesAreRejected) {
   ObjectTrackOptions o;
   EXPECT_EQ(o.Check(), "");

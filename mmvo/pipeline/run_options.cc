@@ -61,6 +61,7 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.max_live_objects", &o.max_live_objects},
       {"objects.track.min_features", &t.min_features},
       {"objects.track.min_segment_poses", &t.min_segment_poses},
+      {"objects.track.start_max_sigma_z_m", &t.start_max_sigma_z_m},
       {"objects.track.gate_margin_m", &t.gate_margin_m},
       {"objects.track.motion_prior_rotation_deg", &t.motion_prior_rotation_deg},
       {"objects.track.motion_prior_position_m", &t.motion_prior_position_m},

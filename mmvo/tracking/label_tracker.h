@@ -73,9 +73,9 @@ struct LabelTrackerOptions {
                                    // move otherwise are a body of their own or static
                                    // (DetachStrays); 0: off
   LabelSplitOptions split;         // what lies apart (label_split.h)
-  int rescan_confirms = 0;         // 1: a candidate the next key frame does not confirm is
+  int rescan_confirms = 1;         // 1: a candidate the next key frame does not confirm is
                                    // confirmed when the motion scan finds a group there again
-                                   // (FoundAgain; docs/tracking.md says why it is off); 0: off
+                                   // (FoundAgain: a far, small body); 0: off
   double rescan_min_share = 0.33;  // the share of that group's features that carried the
                                    // candidate (a far body's features come and go) [0..1]
   double object_extent_m = 2.5;    // clusters smaller than this may be objects; the static
