@@ -35,6 +35,9 @@ std::string OdometryOptions::Check() const {
   if (keyframe_interval < 1 || keyframe_min_matches < 0) {
     return "keyframe_interval must be >= 1 and keyframe_min_matches >= 0";
   }
+  if (keyframe_min_interval < 1 || keyframe_min_interval > keyframe_interval) {
+    return "keyframe_min_interval must be in [1, keyframe_interval]";
+  }
   if (restart_on_loss != 0 && restart_on_loss != 1) return "restart_on_loss must be 0 or 1";
   return "";
 }
@@ -152,7 +155,8 @@ void StereoOdometry::Accept(const StereoFrame& frame, const Pose3& cam_from_ref,
                             TrackResult* result) {
   ++frames_since_keyframe_;
   result->keyframe = frames_since_keyframe_ >= options_.keyframe_interval ||
-                     result->matched_last_keyframe < options_.keyframe_min_matches;
+                     (result->matched_last_keyframe < options_.keyframe_min_matches &&
+                      frames_since_keyframe_ >= options_.keyframe_min_interval);
   result->ref_from_cam = cam_from_ref.inverse();
   if (result->keyframe) {
     const auto start = std::chrono::steady_clock::now();

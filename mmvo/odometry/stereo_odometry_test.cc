@@ -123,8 +123,27 @@ TEST(StereoOdometry, UsableMaskLimitsTheFeatures) {
   EXPECT_THROW(odometry.Track(frame, &wrong_size), std::invalid_argument);
 }
 
+TEST(StereoOdometry, AKeyFrameWaitsForTheLeastInterval) {
+  // Ask for more matches than the corridor has: by the matches rule alone every frame after
+  // the first is a key frame; with keyframe_min_interval 3, every third.
+  const auto world = testing::MakeCorridor(6000, 8, 1);
+  OdometryOptions every;
+  every.keyframe_min_matches = 1000000;
+  OdometryOptions third = every;
+  third.keyframe_min_interval = 3;
+  StereoOdometry a(StereoRig{}, every), b(StereoRig{}, third);
+  const Errors ea = TrackPath(a, world, 0.0, 31);
+  const Errors eb = TrackPath(b, world, 0.0, 31);
+  EXPECT_EQ(ea.keyframes, 31);
+  EXPECT_EQ(eb.keyframes, 1 + 30 / 3);
+  EXPECT_LT(eb.worst_position_m, 1e-4);
+}
+
 TEST(OdometryOptions, BadValuesAreRejected) {
   OdometryOptions o;
+  o.keyframe_min_interval = 6;  // beyond keyframe_interval (5)
+  EXPECT_NE(o.Check().find("keyframe_min_interval"), std::string::npos);
+  o = {};
   o.keyframe_interval = 0;
   EXPECT_NE(o.Check(), "");
   EXPECT_THROW(StereoOdometry(StereoRig{}, o), std::invalid_argument);

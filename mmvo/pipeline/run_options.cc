@@ -48,6 +48,7 @@ void AddOdometryFields(const std::string& prefix, OdometryOptions& d, FieldList*
       {prefix + "map.max_fixed_observations", &d.map.max_fixed_observations},
       {prefix + "keyframe_interval", &d.keyframe_interval},
       {prefix + "keyframe_min_matches", &d.keyframe_min_matches},
+      {prefix + "keyframe_min_interval", &d.keyframe_min_interval},
       {prefix + "restart_on_loss", &d.restart_on_loss},
   };
   fields->insert(fields->end(), odometry.begin(), odometry.end());
