@@ -3,7 +3,6 @@
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace mmvo {
 double WrapQuarter(double angle) {
@@ -41,11 +40,16 @@ double NearestQuarter(double angle, double reference) {
   return reference + WrapQuarter(angle - reference);
 }
 
-double NearestQuarterToRecent(double angle, std::vector<double> recent) {
-  if (recent.empty()) throw std::invalid_argument("NearestQuarterToRecent: no recent offsets");
-  const auto middle = recent.begin() + std::ptrdiff_t(recent.size() / 2);
-  std::nth_element(recent.begin(), middle, recent.end());
-  return NearestQuarter(angle, *middle);
+double QuarterContinuation::Continue(double angle) {
+  if (!recent_.empty()) {
+    std::vector<double> sorted = recent_;
+    const auto middle = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
+    std::nth_element(sorted.begin(), middle, sorted.end());
+    angle = NearestQuarter(angle, *middle);
+  }
+  recent_.push_back(angle);
+  if (recent_.size() > kWindow) recent_.erase(recent_.begin());
+  return angle;
 }
 
 double HeadingOffset(const Mat3& world_R_object, const FaceHeading& faces, const Vec3& up) {

@@ -43,14 +43,20 @@ double WrapQuarter(double angle);
 // sequence of offsets is continued past a quarter turn's ambiguity.
 double NearestQuarter(double angle, double reference);
 
-// `angle` continued from the recent offsets (non-empty, already continued): the multiple of a
-// quarter turn that brings it nearest their median. With the last offset alone as the
-// reference, one stray offset near an eighth of a turn flips every offset after it by a quarter
-// turn; the median follows a drift of the odometry and ignores a stray.
-double NearestQuarterToRecent(double angle, std::vector<double> recent);
+// A series of offsets continued past a quarter turn's ambiguity, one at a time: each is
+// brought by a multiple of a quarter turn nearest the median of the last kWindow continued
+// ones. With the last offset alone as the reference, one stray offset near an eighth of a turn
+// flips every offset after it by a quarter turn; the median follows a drift of the odometry
+// and ignores a stray.
+class QuarterContinuation {
+ public:
+  static constexpr size_t kWindow = 5;
+  // `angle` continued (the first is kept as it is) [rad].
+  double Continue(double angle);
 
-// How many recent offsets NearestQuarterToRecent continues a series from.
-inline constexpr size_t kQuarterUnwrapWindow = 5;
+ private:
+  std::vector<double> recent_;  // the last kWindow continued offsets, oldest first
+};
 
 // One frame's offset: its time, and the offset with its standard deviation where measured.
 struct OffsetSample {

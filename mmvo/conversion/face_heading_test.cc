@@ -191,16 +191,11 @@ TEST(FaceHeading, AnOffsetIsContinuedPastAQuarterTurn) {
   EXPECT_NEAR(NearestQuarter(44 * kDeg, -44 * kDeg) / kDeg, -46, 1e-9);
 }
 
-// An offset series continued sample by sample, as ObjectTrack::OffsetSamples does.
+// An offset series continued sample by sample, as ObjectTrack::OffsetSamples does [deg].
 std::vector<double> ContinueSeries(const std::vector<double>& measured_deg) {
-  std::vector<double> recent, out;
-  for (double m : measured_deg) {
-    double a = WrapQuarter(m * kDeg);
-    if (!recent.empty()) a = NearestQuarterToRecent(a, recent);
-    recent.push_back(a);
-    if (recent.size() > kQuarterUnwrapWindow) recent.erase(recent.begin());
-    out.push_back(a / kDeg);
-  }
+  QuarterContinuation continuation;
+  std::vector<double> out;
+  for (double m : measured_deg) out.push_back(continuation.Continue(WrapQuarter(m * kDeg)) / kDeg);
   return out;
 }
 
@@ -221,7 +216,6 @@ TEST(FaceHeading, ADriftPastAnEighthTurnIsFollowed) {
   for (int i = 0; i <= 60; ++i) measured.push_back(3.0 * i);
   const std::vector<double> out = ContinueSeries(measured);
   for (size_t i = 0; i < out.size(); ++i) EXPECT_NEAR(out[i], 3.0 * double(i), 1e-9) << i;
-  EXPECT_THROW(NearestQuarterToRecent(0, {}), std::invalid_argument);
 }
 
 TEST(FaceHeading, TurnAboutKeepsThePivot) {

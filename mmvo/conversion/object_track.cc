@@ -398,7 +398,7 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
   const double min_sigma = options_.face_heading_min_sigma_deg * M_PI / 180;
   const double min_travel_sigma = options_.travel_heading_min_sigma_deg * M_PI / 180;
   std::vector<OffsetSample> samples;
-  std::vector<double> recent_offsets;  // the last kQuarterUnwrapWindow offsets, continued
+  QuarterContinuation quarters;  // the offsets continued past quarter turns
   for (size_t i = first; i < end; ++i) {
     const Pose3& pose = trajectory[i].pose;
     const ObjectPose& tracked = poses_[pose_index[i]];
@@ -420,13 +420,7 @@ std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajector
     }
     if (sample.offset_rad) {
       // Continued from the recent offsets: the odometry may drift past an eighth of a turn.
-      if (!recent_offsets.empty()) {
-        sample.offset_rad = NearestQuarterToRecent(*sample.offset_rad, recent_offsets);
-      }
-      recent_offsets.push_back(*sample.offset_rad);
-      if (recent_offsets.size() > kQuarterUnwrapWindow) {
-        recent_offsets.erase(recent_offsets.begin());
-      }
+      sample.offset_rad = quarters.Continue(*sample.offset_rad);
     }
     samples.push_back(sample);
   }
