@@ -109,7 +109,8 @@ void AddResidual(const std::vector<std::pair<size_t, double>>& row, double targe
 // The normal equations of the batch solution: the faces' residuals (with their Huber weights),
 // the random walk's steps and the changes of the body's turn rate.
 void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetModel& model,
-                       const std::vector<double>& face_weight, Eigen::SparseMatrix<double>* system,
+                       const std::vector<double>& face_weight,
+                       const std::vector<double>& step_weight, Eigen::SparseMatrix<double>* system,
                        Eigen::VectorXd* rhs) {
   const size_t n = samples.size();
   std::vector<Eigen::Triplet<double>> normal;
@@ -124,7 +125,7 @@ void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetMod
     const double h1 = std::max(s.time_s - samples[i - 1].time_s, 1e-6);
     const double step_variance = model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * h1 +
                                  (s.jumped ? model.jump_rad * model.jump_rad : 0);
-    AddResidual({{i, 1}, {i - 1, -1}}, 0, 1 / step_variance, &normal, rhs);
+    AddResidual({{i, 1}, {i - 1, -1}}, 0, step_weight[i] / step_variance, &normal, rhs);
     if (i + 1 >= n || !(model.turn_accel_rad_s2 > 0)) continue;
     // The body's turn rate (odometry's turn plus offset) changes little from one step to the
     // next: (yaw[i+1] - yaw[i]) / h2 - (yaw[i] - yaw[i-1]) / h1, within accel (h1 + h2) / 2.
@@ -143,12 +144,12 @@ void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetMod
 // weights by five rounds of reweighting.
 std::vector<std::optional<double>> SolveOffsets(const std::vector<OffsetSample>& samples,
                                                 const OffsetModel& model) {
-  std::vector<double> face_weight(samples.size(), 1);
+  std::vector<double> face_weight(samples.size(), 1), step_weight(samples.size(), 1);
   Eigen::VectorXd offsets;
   for (int iteration = 0; iteration < 5; ++iteration) {
     Eigen::SparseMatrix<double> system;
     Eigen::VectorXd rhs;
-    BuildOffsetSystem(samples, model, face_weight, &system, &rhs);
+    BuildOffsetSystem(samples, model, face_weight, step_weight, &system, &rhs);
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
     if (solver.info() != Eigen::Success) return FilterOffsets(samples, model);
     offsets = solver.solve(rhs);
@@ -158,6 +159,15 @@ std::vector<std::optional<double>> SolveOffsets(const std::vector<OffsetSample>&
       const double residual = std::abs(offsets(long(i)) - *s.offset_rad);
       const double bound = model.huber_sigmas * s.sigma_rad;
       face_weight[i] = residual > bound ? bound / residual : 1;
+    }
+    if (!(model.step_huber_sigmas > 0)) continue;
+    for (size_t i = 1; i < samples.size(); ++i) {
+      const double h = std::max(samples[i].time_s - samples[i - 1].time_s, 1e-6);
+      const double sigma = std::sqrt(model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * h +
+                                     (samples[i].jumped ? model.jump_rad * model.jump_rad : 0));
+      const double step = std::abs(offsets(long(i)) - offsets(long(i - 1)));
+      const double bound = model.step_huber_sigmas * sigma;
+      step_weight[i] = step > bound ? bound / step : 1;
     }
   }
   std::vector<std::optional<double>> solved(samples.size());

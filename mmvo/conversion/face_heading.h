@@ -73,6 +73,8 @@ struct OffsetModel {
   double jump_rad = 0;              // plus a jump of this before each sample marked so [rad]
   double huber_sigmas = 3;          // an offset farther than this from the estimate pulls no
                                     // harder than one at the bound [sigmas]
+  double step_huber_sigmas = 0;     // offline: a step of the walk farther than this from none
+                                    // costs no more than linearly (0: quadratic) [sigmas]
   double turn_accel_rad_s2 = 0;     // offline: the body's turn rate changes by about this much
                                     // per second (0: no such term) [rad/s^2]
 };

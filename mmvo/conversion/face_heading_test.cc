@@ -157,6 +157,35 @@ TEST(FaceHeading, AMarkedJumpIsNotSmoothedOver) {
   EXPECT_NEAR(Deg(split[30]), 5, 0.1);
 }
 
+TEST(FaceHeading, RobustStepsFollowAnUnmarkedJumpOfTheOdometry) {
+  // A body that does not turn; its odometry's turn holds still, jumps by 5 deg at sample 30
+  // (unmarked: a young map settling) and holds still again. The faces (noise 2 deg) say the
+  // body did not turn: their offsets jump by -5 deg there.
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0, 2);
+  std::vector<std::optional<double>> offsets;
+  for (int i = 0; i < 90; ++i) offsets.push_back((i < 30 ? 0.0 : -5.0) + noise(random));
+  std::vector<OffsetSample> samples = Samples(offsets, std::vector<double>(90, 2));
+  for (size_t i = 30; i < samples.size(); ++i) samples[i].odometry_yaw_rad = 5 * kDeg;
+  OffsetModel model = Model(0.5 * kDeg, 0, 3);
+  model.turn_accel_rad_s2 = 100 * kDeg;
+  // The heading out (the odometry's turn plus the offset): RMS about the truth, 0.
+  auto rms_heading = [&](const std::vector<std::optional<double>>& turns) {
+    double sum = 0;
+    for (size_t i = 0; i < turns.size(); ++i) {
+      sum += std::pow(Deg(turns[i]) + samples[i].odometry_yaw_rad / kDeg, 2);
+    }
+    return std::sqrt(sum / double(turns.size()));
+  };
+  const auto quadratic = SmoothOffsets(samples, model, false);
+  model.step_huber_sigmas = 3;
+  const auto robust = SmoothOffsets(samples, model, false);
+  EXPECT_GT(rms_heading(quadratic), 1.0) << "quadratic steps spread the jump over a second";
+  EXPECT_LT(rms_heading(robust), 0.4);
+  EXPECT_NEAR(Deg(robust[29]), 0, 0.5);
+  EXPECT_NEAR(Deg(robust[30]), -5, 0.5);
+}
+
 TEST(FaceHeading, TheFirstPoseFollowsTheSmoothTurnOfTheNextOnes) {
   // The odometry's turn is flat; the faces say 3 deg from the second pose on (sigma 1), but the
   // first pose's own faces say -5 deg (sigma 1.5), and the odometry may have jumped after it.

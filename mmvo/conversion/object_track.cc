@@ -61,6 +61,7 @@ OdometryOptions ObjectOdometryDefaults() {
   o.min_matches_narrow = 20;    // the wide search when even a body's few points are not found
   o.min_inliers = 8;            // a body far away shows ten or so stereo points
   o.keyframe_min_matches = 40;  // a key frame when its points thin out, not at every frame
+  o.keyframe_min_interval = 1;  // and at once: a body's few points thin out within frames
   o.restart_on_loss = 0;        // the body's map stays, to track on from where its points
                                 // find it again (no guessed pose after a gap)
   return o;
@@ -92,6 +93,7 @@ std::string ObjectTrackOptions::Check() const {
   if (!(face_heading_min_sigma_deg > 0)) return "face_heading_min_sigma_deg must be > 0";
   if (!(face_heading_drift_deg > 0)) return "face_heading_drift_deg must be > 0";
   if (!(face_heading_huber > 0)) return "face_heading_huber must be > 0";
+  if (!(face_heading_step_huber >= 0)) return "face_heading_step_huber must be >= 0";
   if (!(face_heading_recentre_min_share >= 0 && face_heading_recentre_min_share <= 1)) {
     return "face_heading_recentre_min_share must be in [0, 1]";
   }
@@ -467,6 +469,7 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   model.drift_rad_per_sqrt_s = options_.face_heading_drift_deg * M_PI / 180;
   model.jump_rad = options_.face_heading_jump_deg * M_PI / 180;
   model.huber_sigmas = options_.face_heading_huber;
+  model.step_huber_sigmas = options_.face_heading_step_huber;
   model.turn_accel_rad_s2 = options_.face_heading_turn_accel_deg_s2 * M_PI / 180;
   // Offline, the path gives the heading where the faces are not seen (travel_heading).
   const std::optional<double> crab =

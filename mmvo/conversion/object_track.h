@@ -77,8 +77,11 @@ struct ObjectTrackOptions {
   double face_heading_jump_deg = 10;  // and may jump by this much where the pose jumped [deg]
   double face_heading_turn_accel_deg_s2 = 100;  // offline, a body's turn rate changes by about
                                                 // this much per second (0: free) [deg/s^2]
-  double face_heading_huber = 3;                // a heading farther than this many sigmas from the
-                                                // smoother's prediction pulls it no harder [sigmas]
+  double face_heading_step_huber = 3;  // offline, a step of the offset's walk beyond this many
+                                       // sigmas costs linearly: the odometry's turn holds still
+                                       // and jumps now and then (0: quadratic) [sigmas]
+  double face_heading_huber = 3;       // a heading farther than this many sigmas from the
+                                       // smoother's prediction pulls it no harder [sigmas]
   // Offline, the box_centre origin of each segment on the floor is fitted again to its points
   // as the turned poses place them (each by the frame that last refined it, among the frames
   // whose faces were measured), when those are at least this share of its points.

@@ -25,8 +25,10 @@ struct OdometryOptions {
   LocalMapOptions map;                 // key-frame window, new points, culling
   int keyframe_interval = 5;           // a key frame at least every this many frames (paper)
   int keyframe_min_matches = 500;      // or when fewer points match the last key frame (paper)
-  int keyframe_min_interval = 1;       // but the second rule never sooner than this many
-                                       // frames after the last key frame [frames]
+  int keyframe_min_interval = 3;       // but the second rule never sooner than this many
+                                       // frames after the last key frame: on a scene where
+                                       // few points match, key frames at every frame make the
+                                       // map span a second and its error walk [frames]
   int restart_on_loss = 1;             // 1: a loss restarts the map at the predicted pose, so the
                                        // trajectory goes on (the robot); 0: the map is kept as it
                                        // was, to track on from a pose found otherwise (a body)

@@ -125,12 +125,12 @@ TEST(StereoOdometry, UsableMaskLimitsTheFeatures) {
 
 TEST(StereoOdometry, AKeyFrameWaitsForTheLeastInterval) {
   // Ask for more matches than the corridor has: by the matches rule alone every frame after
-  // the first is a key frame; with keyframe_min_interval 3, every third.
+  // the first is a key frame with keyframe_min_interval 1; with 3 (the default), every third.
   const auto world = testing::MakeCorridor(6000, 8, 1);
-  OdometryOptions every;
-  every.keyframe_min_matches = 1000000;
-  OdometryOptions third = every;
-  third.keyframe_min_interval = 3;
+  OdometryOptions third;
+  third.keyframe_min_matches = 1000000;
+  OdometryOptions every = third;
+  every.keyframe_min_interval = 1;
   StereoOdometry a(StereoRig{}, every), b(StereoRig{}, third);
   const Errors ea = TrackPath(a, world, 0.0, 31);
   const Errors eb = TrackPath(b, world, 0.0, 31);

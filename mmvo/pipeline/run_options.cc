@@ -76,6 +76,7 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.track.face_heading_drift_deg", &t.face_heading_drift_deg},
       {"objects.track.face_heading_jump_deg", &t.face_heading_jump_deg},
       {"objects.track.face_heading_huber", &t.face_heading_huber},
+      {"objects.track.face_heading_step_huber", &t.face_heading_step_huber},
       {"objects.track.face_heading_turn_accel_deg_s2", &t.face_heading_turn_accel_deg_s2},
       {"objects.track.face_heading_recentre", &t.face_heading_recentre},
       {"objects.track.face_heading_recentre_min_share", &t.face_heading_recentre_min_share},
