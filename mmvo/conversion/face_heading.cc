@@ -106,6 +106,13 @@ void AddResidual(const std::vector<std::pair<size_t, double>>& row, double targe
   }
 }
 
+// The variance of the random walk's step into sample i (i >= 1) of the batch solution.
+double StepVariance(const std::vector<OffsetSample>& samples, const OffsetModel& model, size_t i) {
+  const double h = std::max(samples[i].time_s - samples[i - 1].time_s, 1e-6);
+  return model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * h +
+         (samples[i].jumped ? model.jump_rad * model.jump_rad : 0);
+}
+
 // The normal equations of the batch solution: the faces' residuals (with their Huber weights),
 // the random walk's steps and the changes of the body's turn rate.
 void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetModel& model,
@@ -123,9 +130,8 @@ void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetMod
     }
     if (i == 0) continue;
     const double h1 = std::max(s.time_s - samples[i - 1].time_s, 1e-6);
-    const double step_variance = model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * h1 +
-                                 (s.jumped ? model.jump_rad * model.jump_rad : 0);
-    AddResidual({{i, 1}, {i - 1, -1}}, 0, step_weight[i] / step_variance, &normal, rhs);
+    AddResidual({{i, 1}, {i - 1, -1}}, 0, step_weight[i] / StepVariance(samples, model, i), &normal,
+                rhs);
     if (i + 1 >= n || !(model.turn_accel_rad_s2 > 0)) continue;
     // The body's turn rate (odometry's turn plus offset) changes little from one step to the
     // next: (yaw[i+1] - yaw[i]) / h2 - (yaw[i] - yaw[i-1]) / h1, within accel (h1 + h2) / 2.
@@ -162,11 +168,8 @@ std::vector<std::optional<double>> SolveOffsets(const std::vector<OffsetSample>&
     }
     if (!(model.step_huber_sigmas > 0)) continue;
     for (size_t i = 1; i < samples.size(); ++i) {
-      const double h = std::max(samples[i].time_s - samples[i - 1].time_s, 1e-6);
-      const double sigma = std::sqrt(model.drift_rad_per_sqrt_s * model.drift_rad_per_sqrt_s * h +
-                                     (samples[i].jumped ? model.jump_rad * model.jump_rad : 0));
       const double step = std::abs(offsets(long(i)) - offsets(long(i - 1)));
-      const double bound = model.step_huber_sigmas * sigma;
+      const double bound = model.step_huber_sigmas * std::sqrt(StepVariance(samples, model, i));
       step_weight[i] = step > bound ? bound / step : 1;
     }
   }
