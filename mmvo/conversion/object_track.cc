@@ -98,6 +98,16 @@ std::string ObjectTrackOptions::Check() const {
     return "face_heading_recentre_min_share must be in [0, 1]";
   }
   if (!(face_heading_jump_deg >= 0)) return "face_heading_jump_deg must be >= 0";
+  if (!(face_centre_odometry_m > 0 && face_centre_odometry_sigmas >= 0)) {
+    return "face_centre_odometry_m must be > 0 and face_centre_odometry_sigmas >= 0";
+  }
+  if (!(face_centre_drift_m > 0 && face_centre_jump_m >= 0 && face_centre_huber > 0)) {
+    return "face_centre_drift_m and face_centre_huber must be > 0, face_centre_jump_m >= 0";
+  }
+  if (face_centre_measure.min_points < 3 || !(face_centre_measure.surface_sigma_m > 0) ||
+      !(face_centre_measure.huber_sigmas > 0)) {
+    return "face_centre_measure: min_points must be >= 3, surface_sigma_m and huber_sigmas > 0";
+  }
   if (!(face_heading_turn_accel_deg_s2 >= 0)) return "face_heading_turn_accel_deg_s2 must be >= 0";
   if (!(gate_margin_m >= 0)) return "gate_margin_m must be >= 0";
   if (!(travel_window_s > 0 && travel_min_m > 0)) {
@@ -278,6 +288,7 @@ void ObjectTrack::Record(const StereoFrame& frame, const Pose3& ref_from_cam,
   pose.time_s = frame.time_s;
   pose.segment = int(segments_.size()) - 1;
   pose.world_from_ref = world_from_cam * ref_from_cam.inverse();
+  pose.camera_world = world_from_cam.translation();
   if (last_frame_ != frame.index - 1 || poses_.empty() || poses_.back().segment != pose.segment) {
     recent_world_from_ref_.clear();
   }
@@ -333,6 +344,7 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
         if (usable[i]) started_from.push_back(int(i));
       }
       poses_.back().faces = Faces(frame, started_from, world_from_cam, floor_in_cam);
+      poses_.back().points = RayPoints(frame, started_from, world_from_cam);
       return true;
     }
     std::optional<Pose3> found_at;
@@ -364,6 +376,7 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
     anchored_ = true;
     Record(frame, r.ref_from_cam, world_from_cam, r.keyframe);
     poses_.back().faces = Faces(frame, r.inlier_features, world_from_cam, floor_in_cam);
+    poses_.back().points = RayPoints(frame, r.inlier_features, world_from_cam);
     // The second pose of a segment is the first against its map, whose turn may be off by what
     // the first frame's points leave open; a pose found again, by what the match leaves open.
     poses_.back().jumped = found_at || poses_.size() == size_t(segments_.back().first_pose) + 2;
@@ -391,6 +404,19 @@ std::optional<FaceHeading> ObjectTrack::Faces(
                             world_from_cam.linear() * floor_in_cam->up.normalized(),
                             options_.origin, options_.face_heading_min_points,
                             options_.face_heading_min_fit);
+}
+
+std::vector<RayPoint> ObjectTrack::RayPoints(const StereoFrame& frame,
+                                             const std::vector<int>& features,
+                                             const Pose3& world_from_cam) const {
+  std::vector<RayPoint> points;
+  if (!options_.face_centre) return points;
+  for (int i : features) {
+    const FrameFeature& feature = frame.features[size_t(i)];
+    if (feature.HasStereo())
+      points.push_back({world_from_cam * feature.point_cam, feature.sigma_z_m});
+  }
+  return points;
 }
 
 std::vector<OffsetSample> ObjectTrack::OffsetSamples(const Trajectory& trajectory,
@@ -617,6 +643,60 @@ std::vector<std::optional<ObjectShape>> ObjectTrack::RecentreOnPoses(
   return refits;
 }
 
+void ObjectTrack::MoveOntoFaceCentres(Trajectory* trajectory, const std::vector<size_t>& pose_index,
+                                      const std::vector<bool>& on_floor,
+                                      const std::vector<std::optional<ObjectShape>>& refits) const {
+  CentreModel model;
+  model.drift_m_per_sqrt_s = options_.face_centre_drift_m;
+  model.jump_m = options_.face_centre_jump_m;
+  model.huber_sigmas = options_.face_centre_huber;
+  for (size_t first = 0, end = 0; first < pose_index.size(); first = end) {
+    const int segment = poses_[pose_index[first]].segment;
+    end = SegmentEnd(poses_, pose_index, first);
+    if (!on_floor[size_t(segment)]) continue;
+    const ObjectShape shape = refits[size_t(segment)]
+                                  ? *refits[size_t(segment)]
+                                  : FinalShape(segment, OriginMethod::kBoxCentre);
+    const Vec3 up = SegmentUp(segment);
+    const auto [e1, e2] = FloorBasis(up);
+    // The shape's x axis in the ground frame at the segment's first pose: the output's body
+    // axes may be a quarter turn from it (continued axes), and the extents go with the shape's.
+    const ObjectPose& start = poses_[pose_index[first]];
+    const Vec3 shape_x = (start.world_from_ref * shape.ref_from_object).linear().col(0);
+    const Vec3 pose_x = (*trajectory)[first].pose.linear().col(0);
+    const bool swapped = refits[size_t(segment)] ? false
+                                                 : std::abs(shape_x.dot(pose_x)) <
+                                                       std::abs(shape_x.dot(up.cross(pose_x)));
+    const Vec2 half = swapped ? Vec2(shape.extent_m.y() / 2, shape.extent_m.x() / 2)
+                              : Vec2(shape.extent_m.x() / 2, shape.extent_m.y() / 2);
+    std::vector<CentreSample> samples;
+    for (size_t i = first; i < end; ++i) {
+      const Pose3& pose = (*trajectory)[i].pose;
+      const ObjectPose& tracked = poses_[pose_index[i]];
+      CentreSample sample{(*trajectory)[i].time_s,
+                          Vec2(e1.dot(pose.translation()), e2.dot(pose.translation())),
+                          std::nullopt, tracked.jumped};
+      sample.measured =
+          MeasureBoxCentre(tracked.points, tracked.camera_world, up, pose.linear().col(0), half,
+                           pose.translation(), options_.face_centre_measure);
+      sample.odometry_sigma_m = options_.face_centre_odometry_m;
+      if (!tracked.points.empty()) {
+        std::vector<double> sigmas;
+        for (const RayPoint& p : tracked.points) sigmas.push_back(p.sigma_z_m);
+        sample.odometry_sigma_m =
+            std::max(sample.odometry_sigma_m,
+                     options_.face_centre_odometry_sigmas * QuantileInPlace(sigmas, 0.5));
+      }
+      samples.push_back(sample);
+    }
+    const std::vector<Vec2> offsets = SmoothCentreOffsets(samples, model);
+    for (size_t i = first; i < end; ++i) {
+      const Vec2& o = offsets[i - first];
+      (*trajectory)[i].pose.translation() += o.x() * e1 + o.y() * e2;
+    }
+  }
+}
+
 ObjectShape ObjectTrack::FinalShape(int segment, OriginMethod method) const {
   return Shape(segments_.at(size_t(segment)), method);
 }
@@ -721,11 +801,14 @@ Trajectory ObjectTrack::BuildPoses(OriginMethod method, bool online,
   if (options_.face_heading && method == OriginMethod::kBoxCentre) {
     TurnOntoFaces(&trajectory, pose_index, on_floor, online);
     if (!online && options_.gap_turn_from_travel) TurnWithTravel(&trajectory, pose_index, on_floor);
+    std::vector<std::optional<ObjectShape>> refits(segments_.size());
     if (!online && options_.face_heading_recentre) {
-      std::vector<std::optional<ObjectShape>> refits =
-          RecentreOnPoses(&trajectory, pose_index, on_floor);
-      if (recentred) *recentred = std::move(refits);
+      refits = RecentreOnPoses(&trajectory, pose_index, on_floor);
     }
+    if (!online && options_.face_centre) {
+      MoveOntoFaceCentres(&trajectory, pose_index, on_floor, refits);
+    }
+    if (recentred) *recentred = std::move(refits);
   }
   return trajectory;
 }

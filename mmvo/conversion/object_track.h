@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "mmvo/conversion/face_centre.h"
 #include "mmvo/conversion/face_heading.h"
 #include "mmvo/conversion/object_origin.h"
 #include "mmvo/io/trajectory.h"
@@ -87,6 +88,20 @@ struct ObjectTrackOptions {
   // whose faces were measured), when those are at least this share of its points.
   bool face_heading_recentre = true;
   double face_heading_recentre_min_share = 0.5;  // [0..1]
+  // Offline, each frame's stereo points, on the faces they show of the segment's box (its
+  // output extents, the pose's heading), place the box's centre on the floor (face_centre.h);
+  // a smoother of their differences from the odometry's centres moves the box_centre poses of
+  // segments on the floor onto them: a far body's odometry drifts along the viewing ray.
+  bool face_centre = true;
+  double face_centre_drift_m = 0.05;         // the odometry's centre drifts off the true one by
+                                             // this much per square root of a second [m/sqrt(s)]
+  double face_centre_jump_m = 0.1;           // and may jump by this where its pose jumped [m]
+  double face_centre_odometry_m = 0.03;      // the odometry's centre is good to this much, or to
+  double face_centre_odometry_sigmas = 1;    // this many of its points' median depth sigma if
+                                             // more: it drifts with its depth noise [m], [ratio]
+  CentreMeasureOptions face_centre_measure;  // one frame's centre from its points
+  double face_centre_huber = 3;              // a frame's centre farther than this many sigmas
+                                             // from the smoother's pulls no harder [sigmas]
   // Offline, across a gap between segments on the floor, the body's axes continue by the
   // quarter turn that makes its turn over the gap that of its path: the direction it travelled
   // over its last poses before and its first poses after (a box is moved along one of its
@@ -121,6 +136,8 @@ struct ObjectPose {
   Pose3 world_from_ref = Pose3::Identity();
   ObjectShape online[2];             // per OriginMethod (no points: none known yet)
   std::optional<FaceHeading> faces;  // the faces of the frame's tracked points (face_heading)
+  std::vector<RayPoint> points;      // those points in the ground frame (face_centre)
+  Vec3 camera_world = Vec3::Zero();  // the robot's camera centre of the frame
   bool jumped = false;  // the odometry's turn may have jumped since the pose before: the second
                         // pose of a segment (the first against its map), or one found again
 };
@@ -245,6 +262,14 @@ class ObjectTrack {
   std::vector<std::optional<ObjectShape>> RecentreOnPoses(Trajectory* trajectory,
                                                           const std::vector<size_t>& pose_index,
                                                           const std::vector<bool>& on_floor) const;
+  // Moves the box_centre poses of each segment on the floor onto the centres its frames' points
+  // place (face_centre), with the segment's output box (`refits`, else its final shape).
+  void MoveOntoFaceCentres(Trajectory* trajectory, const std::vector<size_t>& pose_index,
+                           const std::vector<bool>& on_floor,
+                           const std::vector<std::optional<ObjectShape>>& refits) const;
+  // The frame's tracked stereo points in the ground frame, for face_centre.
+  std::vector<RayPoint> RayPoints(const StereoFrame& frame, const std::vector<int>& features,
+                                  const Pose3& world_from_cam) const;
 
   StereoRig rig_;
   ObjectTrackOptions options_;

@@ -40,6 +40,21 @@ SyntheticWorld Moved(const SyntheticWorld& body, const Pose3& world_from_body) {
   return moved;
 }
 
+// The options for the boxes above: the synthetic frames have no occlusion, so a box's far faces
+// show through its near ones, which the centre from the faces (face_centre) would take for
+// points on the near faces. Its own test below hides them.
+ObjectTrackOptions SeeThrough() {
+  ObjectTrackOptions options;
+  options.face_centre = false;
+  return options;
+}
+
+ObjectTrackerOptions SeeThroughTracker() {
+  ObjectTrackerOptions options;
+  options.track = SeeThrough();
+  return options;
+}
+
 // The camera walks down the corridor (world = optical axes at the start, floor at y = 1).
 Pose3 CameraPose(int frame) { return MakePose(Mat3::Identity(), Vec3(0, 0, 0.02 * frame)); }
 
@@ -103,7 +118,7 @@ TEST(ObjectTracker, TwoBoxesGetTheirOwnTrajectoriesAndCentres) {
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 40, 2),
                                              MakeBox(Vec3(0.6, 1.0, 0.6), 40, 4)};
   const std::vector<double> sides = {-0.6, 0.6};
-  ObjectTracker tracker(StereoRig{}, ObjectTrackerOptions{});
+  ObjectTracker tracker(StereoRig{}, SeeThroughTracker());
   const int frames = 90;
   for (int i = 0; i < frames; ++i) {
     const Scene s = Observe(corridor, boxes, sides, i);
@@ -248,9 +263,9 @@ TEST(ObjectTrack, RecentringOnTheTurnedPosesKeepsAnExactBoxInPlace) {
   // poses place them is the box the map gave (a wrong chain of frames would move it).
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
-  ObjectTrackOptions fixed;
+  ObjectTrackOptions fixed = SeeThrough();
   fixed.face_heading_recentre = false;
-  ObjectTrack track(StereoRig{}, ObjectTrackOptions{}), kept(StereoRig{}, fixed);
+  ObjectTrack track(StereoRig{}, SeeThrough()), kept(StereoRig{}, fixed);
   for (int i = 0; i < 90; ++i) {
     const Scene s = Observe(corridor, boxes, {0.0}, i);
     std::vector<uint8_t> usable(s.labels.size());
@@ -307,13 +322,70 @@ std::vector<int> TrackThroughAGap(const std::vector<ObjectTrack*>& tracks) {
   return with_pose;
 }
 
+// The box's points on the faces a camera at `camera_body` (body frame) sees, as a rendered box
+// shows them: a point's face is the axis where it lies at the box's extent.
+SyntheticWorld FacesSeen(const SyntheticWorld& box, const Vec3& camera_body) {
+  Vec3 half = Vec3::Zero();
+  for (const Vec3& p : box.points_world) half = half.cwiseMax(p.cwiseAbs());
+  SyntheticWorld seen;
+  for (size_t i = 0; i < box.points_world.size(); ++i) {
+    const Vec3& p = box.points_world[i];
+    bool visible = false;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(std::abs(p[axis]) - half[axis]) > 1e-9) continue;
+      visible = visible ||
+                (p[axis] > 0 ? camera_body[axis] > half[axis] : camera_body[axis] < -half[axis]);
+    }
+    if (!visible) continue;
+    seen.points_world.push_back(p);
+    seen.descriptors.push_back(box.descriptors[i]);
+  }
+  return seen;
+}
+
+TEST(ObjectTrack, TheCentreFromTheFacesKeepsAnExactBoxInPlace) {
+  // Exact pixels, the hidden faces hidden: each frame's points place the centre where the
+  // odometry has it, so moving the poses onto those centres leaves them within a centimetre.
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const SyntheticWorld box = MakeBox(Vec3(0.6, 1.0, 0.6), 120, 2);
+  const StereoRig rig;
+  ObjectTrackOptions without = SeeThrough();
+  ObjectTrack with_centre(rig, ObjectTrackOptions{}), plain(rig, without);
+  for (int i = 0; i < 90; ++i) {
+    StereoFrame frame = testing::ObserveWorld(corridor, rig, CameraPose(i), i, 0, 3);
+    std::vector<uint8_t> usable(frame.features.size(), 0);
+    const Pose3 world_from_body = BoxPose(i, 0.0);
+    const Vec3 camera_body = world_from_body.inverse() * CameraPose(i).translation();
+    const StereoFrame seen = testing::ObserveWorld(
+        Moved(FacesSeen(box, camera_body), world_from_body), rig, CameraPose(i), i, 0, 5);
+    frame.features.insert(frame.features.end(), seen.features.begin(), seen.features.end());
+    usable.resize(frame.features.size(), 1);
+    frame.grid = FeatureGrid(frame.features, rig.left.width, rig.left.height, 16);
+    with_centre.Track(frame, usable, CameraPose(i), FloorInCam(i));
+    plain.Track(frame, usable, CameraPose(i), FloorInCam(i));
+  }
+  const Trajectory moved = with_centre.Poses(OriginMethod::kBoxCentre, false);
+  const Trajectory kept = plain.Poses(OriginMethod::kBoxCentre, false);
+  ASSERT_EQ(moved.size(), kept.size());
+  ASSERT_GT(moved.size(), 80u);
+  EXPECT_LT(WorstError(moved, 0.0, 0).first, 0.01);
+  double largest_move = 0;
+  for (size_t k = 0; k < moved.size(); ++k) {
+    largest_move = std::max(
+        largest_move, (moved[k].pose.translation() - kept[k].pose.translation()).norm());
+    EXPECT_LT(RotationAngle(moved[k].pose.linear().transpose() * kept[k].pose.linear()), 1e-9)
+        << "the centre moves, the rotation stays";
+  }
+  EXPECT_LT(largest_move, 0.01);
+}
+
 TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
   // The odometry's chain across the gap, exact: without the faces' heading, whose few points
   // per frame give headings to a tenth of a degree (checked below).
-  ObjectTrackOptions options;
+  ObjectTrackOptions options = SeeThrough();
   options.face_heading = false;
   ObjectTrack track(StereoRig{}, options);
-  ObjectTrackOptions with_faces;
+  ObjectTrackOptions with_faces = SeeThrough();
   ObjectTrack faces_track(StereoRig{}, with_faces);
   const std::vector<int> with_pose = TrackThroughAGap({&track, &faces_track});
   EXPECT_EQ(track.stats().gaps, 15);
@@ -479,7 +551,7 @@ TEST(ObjectTrack, ABodyFoundAgainTippedOverStartsASegmentOfItsOwn) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
   for (bool upright : {true, false}) {
-    ObjectTrackOptions options;
+    ObjectTrackOptions options = SeeThrough();
     options.relocalise_attempts = 3;
     options.relocalise_upright = upright;
     ObjectTrack track(StereoRig{}, options);

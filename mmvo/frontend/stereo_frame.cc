@@ -58,14 +58,15 @@ StereoFrontend::StereoFrontend(const StereoRig& rig, const FrontendOptions& opti
 }
 
 StereoFrame StereoFrontend::Process(const Image8& left, const Image8& right, int index,
-                                    double time_s, FrontendTimings* timings) const {
+                                    double time_s, FrontendTimings* timings,
+                                    const std::vector<PixelRect>& focus) const {
   if (left.width != rig_.left.width || left.height != rig_.left.height ||
       right.width != left.width || right.height != left.height) {
     throw std::invalid_argument("StereoFrontend: image size does not match the calibration");
   }
   FrontendTimings local;
   auto start = std::chrono::steady_clock::now();
-  DetectionResult detected = DetectFeatures(left, options_.features);
+  DetectionResult detected = DetectFeatures(left, options_.features, focus);
   local.detect_ms = MsSince(start);
 
   start = std::chrono::steady_clock::now();
@@ -81,6 +82,7 @@ StereoFrame StereoFrontend::Process(const Image8& left, const Image8& right, int
   frame.index = index;
   frame.time_s = time_s;
   frame.fast_threshold = detected.threshold_used;
+  frame.focus_features = detected.focus_features;
   frame.features.resize(detected.features.size());
   for (size_t i = 0; i < detected.features.size(); ++i) {
     frame.features[i].pixel = Vec2(detected.features[i].u, detected.features[i].v);

@@ -68,8 +68,11 @@ struct StereoFrame {
   double time_s = 0;  // capture time [s]
   int fast_threshold = 0;
   std::vector<FrameFeature> features;
+  int focus_features = 0;  // the last this many features came from focus regions (a small
+                           // mover's box): the static world's only where a label says so
   FeatureGrid grid;
   int StereoCount() const;
+  bool FromFocus(size_t feature) const { return feature + focus_features >= features.size(); }
 };
 
 struct FrontendOptions {
@@ -87,8 +90,10 @@ struct FrontendTimings {
 class StereoFrontend {
  public:
   StereoFrontend(const StereoRig& rig, const FrontendOptions& options);
+  // `focus`: regions where corners are also looked for at the lower threshold (DetectFeatures).
   StereoFrame Process(const Image8& left, const Image8& right, int index, double time_s,
-                      FrontendTimings* timings = nullptr) const;
+                      FrontendTimings* timings = nullptr,
+                      const std::vector<PixelRect>& focus = {}) const;
   const StereoRig& rig() const { return rig_; }
 
  private:

@@ -31,6 +31,8 @@ TEST(RunOptions, PrintedYamlLoadsBackToTheSameOptions) {
   changed.frontend.features.fast_threshold = 33;
   changed.odometry.pnp.seed = 77;
   changed.odometry.map.max_depth_m = 12.5;
+  changed.tracking.focus.max_features = 42;
+  changed.objects.track.face_centre_measure.gate_m = 0.3;
   const std::string yaml = RunOptionsYaml(changed);
   RunOptions loaded;
   LoadRunOptions(WriteFile("mmvo_round_trip.yaml", yaml), &loaded);
@@ -38,6 +40,8 @@ TEST(RunOptions, PrintedYamlLoadsBackToTheSameOptions) {
   EXPECT_EQ(loaded.frontend.features.fast_threshold, 33);
   EXPECT_EQ(loaded.odometry.pnp.seed, 77u);
   EXPECT_EQ(loaded.odometry.map.max_depth_m, 12.5);
+  EXPECT_EQ(loaded.tracking.focus.max_features, 42);
+  EXPECT_EQ(loaded.objects.track.face_centre_measure.gate_m, 0.3);
   EXPECT_EQ(RunOptionsJson(loaded)["odometry"]["map"]["max_depth_m"], 12.5);
 }
 

@@ -280,7 +280,11 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
   StereoOdometry odometry(sequence.rig(), options.odometry);
   Labeller labeller(sequence.rig(), options, request.mode);
   std::optional<ObjectTracker> objects;
-  if (request.mode == RunMode::kMulti) objects.emplace(sequence.rig(), options.objects);
+  std::optional<FocusRegions> focus;
+  if (request.mode == RunMode::kMulti) {
+    objects.emplace(sequence.rig(), options.objects);
+    focus.emplace(options.tracking.focus);
+  }
   const Pose3 world_from_ref = sequence.start_pose().value_or(Pose3::Identity());
   RunSummary summary;
   summary.mode = request.mode;
@@ -298,9 +302,11 @@ RunSummary RunSequence(const StereoSequence& sequence, const std::filesystem::pa
     }
     summary.times.total_ms["read"] += MsSince(start);
     FrontendTimings frontend_times;
-    const StereoFrame frame = frontend.Process(left, right, i, sequence.time_s(i), &frontend_times);
+    const StereoFrame frame = frontend.Process(left, right, i, sequence.time_s(i), &frontend_times,
+                                               focus ? focus->Regions() : std::vector<PixelRect>{});
     const FrameLabels labels = labeller.Label(frame, odometry, ref_from_cam, sequence.start_pose(),
                                               &summary.times, &summary.label_keyframes);
+    if (focus) focus->Update(frame, labels.labels, labeller.LiveObjects(), left.width, left.height);
     // The robot's odometry sees the static world only (classic mode: every feature).
     const TrackResult track =
         odometry.Track(frame, request.mode == RunMode::kMulti ? &labels.static_usable : nullptr);

@@ -127,6 +127,7 @@ std::string LabelTrackerOptions::Check() const {
   if (std::string e = evidence.Check(); !e.empty()) return "evidence: " + e;
   if (std::string e = knn.Check(); !e.empty()) return "knn: " + e;
   if (std::string e = reid.Check(); !e.empty()) return "reid: " + e;
+  if (std::string e = focus.Check(); !e.empty()) return "focus: " + e;
   if (scan_baseline_frames < 0 || scan_min_frames < 1) {
     return "scan_baseline_frames must be >= 0 and scan_min_frames >= 1";
   }
@@ -159,7 +160,7 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
       if (frame.features[f].HasStereo()) labels[f] = LabelRegistry::kStatic;
     }
     registry_.ObserveFrame(frame.index, labels, keyframes_);
-    Publish(labels, &out);
+    Publish(frame, labels, &out);
     Remember(frame, labels, std::vector<uint8_t>(labels.size(), 1));
     return out;
   }
@@ -184,7 +185,7 @@ FrameLabels LabelTracker::Process(const StereoFrame& frame, const StaticPredicti
   LabelFloor(frame, ground, verified, &labels);
   out.timings.vote_ms = MsSince(start);
   registry_.ObserveFrame(frame.index, labels, -1);
-  Publish(labels, &out);
+  Publish(frame, labels, &out);
   return out;
 }
 
@@ -274,7 +275,7 @@ void LabelTracker::LabelKeyframe(const StereoFrame& frame, const std::vector<Fea
   registry_.ObserveFrame(frame.index, labels, keyframes_);
   registry_.RetireUnseen(keyframes_);
   RememberAppearance(frame, labels);
-  Publish(labels, out);
+  Publish(frame, labels, out);
   Remember(frame, labels, std::move(verified));
   prediction_ = nullptr;
 }
@@ -308,7 +309,8 @@ std::vector<int> LabelTracker::ConfirmOrReject(const std::vector<FeatureMatch>& 
   return unconfirmed;
 }
 
-void LabelTracker::Publish(const std::vector<int>& labels, FrameLabels* out) const {
+void LabelTracker::Publish(const StereoFrame& frame, const std::vector<int>& labels,
+                           FrameLabels* out) const {
   // A candidate is not shown until it is confirmed: its points have no label meanwhile.
   out->labels = labels;
   out->static_usable.assign(labels.size(), 0);
@@ -318,7 +320,10 @@ void LabelTracker::Publish(const std::vector<int>& labels, FrameLabels* out) con
       label = LabelRegistry::kNoLabel;
       continue;
     }
-    out->static_usable[f] = label == LabelRegistry::kStatic || label == LabelRegistry::kNoLabel;
+    // A focus feature without a label most likely lies on the small mover its region is for.
+    const bool unlabelled_usable = !frame.FromFocus(f);
+    out->static_usable[f] =
+        label == LabelRegistry::kStatic || (label == LabelRegistry::kNoLabel && unlabelled_usable);
   }
 }
 

@@ -21,6 +21,7 @@
 #include "mmvo/geometry/ground_plane.h"
 #include "mmvo/segmentation/permutation_segmenter.h"
 #include "mmvo/tracking/cluster_association.h"
+#include "mmvo/tracking/focus_regions.h"
 #include "mmvo/tracking/knn_labels.h"
 #include "mmvo/tracking/label_evidence.h"
 #include "mmvo/tracking/label_registry.h"
@@ -62,7 +63,9 @@ struct LabelTrackerOptions {
   ClusterAssociationOptions association;
   LabelEvidenceOptions evidence;
   KnnLabelOptions knn;
-  ReidOptions reid;  // a new motion that looks like a mover lost lately continues its label
+  ReidOptions reid;    // a new motion that looks like a mover lost lately continues its label
+  FocusOptions focus;  // small movers' boxes: more corners there in the next frame (the
+                       // pipeline's, focus_regions.h)
   int scan_baseline_frames = 15;   // the long baseline of the motion scan and of the movers'
                                    // separation test: the newest key frame at least this many
                                    // frames old (0: no scan) [frames]
@@ -212,7 +215,7 @@ class LabelTracker {
                                    const KeyframePoints& points, const ResolvedLabels& resolved,
                                    std::vector<int>* labels);
   // The labels shown (candidates hidden as -1) and the features the robot's odometry may use.
-  void Publish(const std::vector<int>& labels, FrameLabels* out) const;
+  void Publish(const StereoFrame& frame, const std::vector<int>& labels, FrameLabels* out) const;
   void LabelNewPoints(const StereoFrame& frame, std::vector<int>* labels) const;
   // Points on the floor whose mover label no motion backed (`verified`) take the static label.
   void LabelFloor(const StereoFrame& frame, const std::optional<GroundPlane>& ground,
