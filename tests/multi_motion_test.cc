@@ -101,10 +101,11 @@ void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
 // acceptance (issue 16: 0.08 m, 0.05 m, 1.5 deg, 90 % after detection) holds on this stretch
 // but for three figures, whose bounds guard today's against regression: the spinner's rotation
 // (2.1 deg), the runner's position (0.082 m; 0.112 m before the centre from the faces; its
-// offset is 0.012 m: the origin is off, not the tracking) and the runner's rotation (2.5 deg). The runner has 70 poses here, 4.6-2.9 m away,
-// and its rotation figure is aligned at the first, whose own faces give its heading to 11 deg:
-// that pose's heading (3.4 deg off) is most of the figure (1.3 deg with key frames at every
-// frame, whose first pose was 1.7 deg off; over the whole sequence 8.9 deg then, 2.8 now).
+// offset is 0.012 m: the origin is off, not the tracking) and the runner's rotation (2.5 deg). The
+// runner has 70 poses here, 4.6-2.9 m away, and its rotation figure is aligned at the first, whose
+// own faces give its heading to 11 deg: that pose's heading (3.4 deg off) is most of the figure
+// (1.3 deg with key frames at every frame, whose first pose was 1.7 deg off; over the whole
+// sequence 8.9 deg then, 2.8 now).
 TEST(Gate, ObjectsOfSequenceFive) {
   const Evaluation e = SimulateRunEvaluate("scenarios/paper/seq5_forward_back_two_boxes.yaml", 300);
   ExpectWithinBounds(e, Bounds{});

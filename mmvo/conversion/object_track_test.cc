@@ -371,8 +371,8 @@ TEST(ObjectTrack, TheCentreFromTheFacesKeepsAnExactBoxInPlace) {
   EXPECT_LT(WorstError(moved, 0.0, 0).first, 0.01);
   double largest_move = 0;
   for (size_t k = 0; k < moved.size(); ++k) {
-    largest_move = std::max(
-        largest_move, (moved[k].pose.translation() - kept[k].pose.translation()).norm());
+    largest_move =
+        std::max(largest_move, (moved[k].pose.translation() - kept[k].pose.translation()).norm());
     EXPECT_LT(RotationAngle(moved[k].pose.linear().transpose() * kept[k].pose.linear()), 1e-9)
         << "the centre moves, the rotation stays";
   }
