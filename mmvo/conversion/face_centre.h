@@ -28,7 +28,7 @@ struct CentreMeasureOptions {
                                   // exact) [m]
   double huber_sigmas = 2;        // a point farther from its face than this many sigmas pulls no
                                   // harder [sigmas]
-  double gate_m = 0.15;           // a point farther than this from the predicted box, where its
+  double gate_m = 0.3;            // a point farther than this from the predicted box, where its
                                   // depth may be off by two sigmas plus this, is not the box's
                                   // (the body's inliers hold static points where it stands
                                   // still) [m]

@@ -172,7 +172,7 @@ TEST(ObjectTrack, ABodyOnTheFloorKeepsToItAndATumblingOneDoesNot) {
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
   for (bool tumbling : {false, true}) {
-    ObjectTrack track(StereoRig{}, ObjectTrackOptions{});
+    ObjectTrack track(StereoRig{}, SeeThrough());
     Pose3 (*box_pose)(int, double) = tumbling ? TumblingBoxPose : BoxPose;
     for (int i = 0; i < 60; ++i) {
       const Scene s = Observe(corridor, boxes, {0.0}, i, {}, box_pose);
@@ -186,7 +186,7 @@ TEST(ObjectTrack, ABodyOnTheFloorKeepsToItAndATumblingOneDoesNot) {
     EXPECT_EQ(poses.size(), 60u);
     EXPECT_LT(WorstError(poses, 0.0, 0, box_pose).second, 1e-3) << "tumbling " << tumbling;
   }
-  ObjectTrackOptions free;
+  ObjectTrackOptions free = SeeThrough();
   free.on_floor = false;
   ObjectTrack track(StereoRig{}, free);
   const Scene s = Observe(corridor, boxes, {0.0}, 0);
@@ -201,7 +201,7 @@ TEST(ObjectTrack, TheMotionPriorKeepsABodyOfConstantVelocityExact) {
   // is its true pose (up to the centre estimate), so the exact pixels still give it.
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
-  ObjectTrackOptions options;
+  ObjectTrackOptions options = SeeThrough();
   options.motion_prior_rotation_deg = 0.05;
   options.motion_prior_position_m = 0.002;
   options.on_floor = false;
@@ -231,7 +231,7 @@ TEST(ObjectTrack, AnotherMoverUnderTheLabelIsLeftOut) {
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2),
                                              MakeBox(Vec3(0.6, 1.0, 0.6), 60, 4)};
   for (double margin : {1.5, 0.0}) {
-    ObjectTrackOptions options;
+    ObjectTrackOptions options = SeeThrough();
     options.gate_margin_m = margin;
     ObjectTrack track(StereoRig{}, options);
     for (int i = 0; i < 60; ++i) {
@@ -406,7 +406,7 @@ TEST(ObjectTrack, AGapHasNoPoseAndTheBodyIsFoundAgain) {
 }
 
 TEST(ObjectTrack, ASegmentTooShortToKeepIsNotFoundAgainByItsFewPoints) {
-  ObjectTrackOptions options;
+  ObjectTrackOptions options = SeeThrough();
   options.min_segment_poses = 31;  // the 30 poses before the gap are too few to keep
   ObjectTrack track(StereoRig{}, options);
   EXPECT_EQ(TrackThroughAGap({&track}).size(), 65u);
@@ -431,7 +431,7 @@ void TrackHiddenThenNewLooks(ObjectTrack& track) {
 }
 
 TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
-  ObjectTrackOptions options;
+  ObjectTrackOptions options = SeeThrough();
   options.relocalise_attempts = 3;
   ObjectTrack track(StereoRig{}, options);
   TrackHiddenThenNewLooks(track);
@@ -442,7 +442,7 @@ TEST(ObjectTrack, ABodyNotFoundAgainStartsANewSegment) {
 }
 
 TEST(ObjectTrack, OfflineASegmentShorterThanTheLeastIsLeftOut) {
-  ObjectTrackOptions options;
+  ObjectTrackOptions options = SeeThrough();
   options.relocalise_attempts = 3;
   // The first segment has 20 poses, too few: the second starts as the box comes back, without
   // the failed attempts to find it again by the first one's points, and has 30.
@@ -495,7 +495,7 @@ void TrackCornerBox(ObjectTrack& track, int frames, Pose3 (*box_pose)(int, doubl
 
 TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePath) {
   for (bool from_travel : {true, false}) {
-    ObjectTrackOptions options;
+    ObjectTrackOptions options = SeeThrough();
     options.relocalise_attempts = 3;
     options.gap_turn_from_travel = from_travel;
     ObjectTrack track(StereoRig{}, options);
@@ -523,7 +523,7 @@ Pose3 CornerThenTipPose(int frame, double side) {
 }
 
 TEST(ObjectTrack, AcrossAGapTheAxesTurnWithThePathThoughTheBodyTipsLater) {
-  ObjectTrackOptions options;
+  ObjectTrackOptions options = SeeThrough();
   options.relocalise_attempts = 3;
   ObjectTrack track(StereoRig{}, options);
   TrackCornerBox(track, 90, CornerThenTipPose);
@@ -590,9 +590,9 @@ TEST(ObjectTrack, ASegmentStartsOnlyWhereTheDepthIsSureEnough) {
   // it starts at frame 0.
   const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
   const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
-  ObjectTrackOptions anywhere;
+  ObjectTrackOptions anywhere = SeeThrough();
   anywhere.start_max_sigma_z_m = 0;
-  ObjectTrack near(StereoRig{}, ObjectTrackOptions{}), far(StereoRig{}, anywhere);
+  ObjectTrack near(StereoRig{}, SeeThrough()), far(StereoRig{}, anywhere);
   for (int i = 0; i < 30; ++i) {
     Scene s = Observe(corridor, boxes, {0.0}, i);
     std::vector<uint8_t> usable(s.labels.size());
