@@ -71,11 +71,6 @@ bool OnPredictedBox(const Vec2& at, const Vec2& ray, double sigma_z, const Vec2&
 
 }  // namespace
 
-std::pair<Vec3, Vec3> FloorBasis(const Vec3& up) {
-  const Vec3 e1 = up.unitOrthogonal();
-  return {e1, up.cross(e1)};
-}
-
 std::optional<CentreMeasurement> MeasureBoxCentre(const std::vector<RayPoint>& points,
                                                   const Vec3& camera_world, const Vec3& up,
                                                   const Vec3& x_world, const Vec2& half_extent,

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "mmvo/geometry/ground_plane.h"
 #include "mmvo/geometry/pose.h"
 
 namespace mmvo {
@@ -34,16 +35,13 @@ struct CentreMeasureOptions {
                                   // still) [m]
 };
 
-// A frame's measured centre on the floor, in the floor basis of `FloorBasis`.
+// A frame's measured centre on the floor, in the floor basis of `FloorBasis` (ground_plane.h).
 struct CentreMeasurement {
   Vec2 centre = Vec2::Zero();       // [m]
   Mat2 information = Mat2::Zero();  // its inverse covariance; along a face's normal only
                                     // where one face is seen [1/m^2]
   int points = 0;
 };
-
-// Two unit vectors spanning the floor, orthogonal to `up` (unit): the floor's coordinates.
-std::pair<Vec3, Vec3> FloorBasis(const Vec3& up);
 
 // The centre of a box with half extents `half_extent` (along its x and y axes) and x axis
 // `x_world` (on the floor), whose faces facing `camera_world` carry `points`, starting from

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mmvo/geometry/ground_plane.h"
+
 namespace mmvo {
 double WrapQuarter(double angle) {
   const double quarter = M_PI / 2;
@@ -15,7 +17,7 @@ std::optional<FaceHeading> MeasureFaceHeading(const std::vector<Vec3>& points_wo
                                               const OriginOptions& options, int min_points,
                                               double min_fit) {
   if (int(points_world.size()) < min_points || points_world.empty()) return std::nullopt;
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  const auto [e1, e2] = FloorBasis(up);
   std::vector<Vec2> footprint;
   Vec3 centroid = Vec3::Zero();
   for (const Vec3& p : points_world) {

@@ -290,7 +290,7 @@ ObjectShape BoxCentre(const std::vector<Vec3>& points_ref, const std::vector<Vec
     if (!floor || floor->Height(p) >= options.floor_clearance_m) body.push_back(p);
   }
   if (body.empty()) body = core;
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  const auto [e1, e2] = FloorBasis(up);
   std::vector<Vec2> footprint;
   std::vector<double> heights;  // along up, from the reference frame's origin
   for (const Vec3& p : body) {

@@ -5,11 +5,12 @@
 #include <complex>
 
 #include "mmvo/conversion/face_heading.h"
+#include "mmvo/geometry/ground_plane.h"
 
 namespace mmvo {
 
 double DirectionAbout(const Vec3& v, const Vec3& up) {
-  const Vec3 e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+  const auto [e1, e2] = FloorBasis(up);
   return std::atan2(e2.dot(v), e1.dot(v));
 }
 

@@ -1,6 +1,8 @@
 // The floor seen from a camera: the plane every mover stands on and the static world holds.
 #pragma once
 
+#include <utility>
+
 #include "mmvo/geometry/pose.h"
 
 namespace mmvo {
@@ -21,6 +23,13 @@ struct GroundPlane {
 // The floor (world z = 0) in a camera placed at world_from_cam.
 inline GroundPlane FloorInCamera(const Pose3& world_from_cam) {
   return {world_from_cam.linear().row(2).transpose(), world_from_cam.translation().z()};
+}
+
+// Two unit vectors spanning the floor, orthogonal to `up` (unit), in a fixed order: the floor's
+// coordinates (e1 = up.unitOrthogonal(), e2 = up x e1).
+inline std::pair<Vec3, Vec3> FloorBasis(const Vec3& up) {
+  const Vec3 e1 = up.unitOrthogonal();
+  return {e1, up.cross(e1)};
 }
 
 }  // namespace mmvo

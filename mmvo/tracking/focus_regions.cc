@@ -22,6 +22,7 @@ FocusRegions::FocusRegions(const FocusOptions& options) : options_(options) {
 
 void FocusRegions::Update(const StereoFrame& frame, const std::vector<int>& labels,
                           const std::set<int>& live, int width, int height) {
+  if (!options_.enabled) return;  // Regions() is empty: nothing to remember
   frame_ = frame.index;
   width_ = width;
   height_ = height;
