@@ -99,22 +99,18 @@ void ExpectObjectWithin(const Evaluation& e, int gt_id, const ObjectBounds& b) {
 // segmentation's bounds are the acceptance's, detection too (issue 15: within 30 frames of the
 // motion showing; the runner's shows at frame 64, as it turns its first corner). The objects'
 // acceptance (issue 16: 0.08 m, 0.05 m, 1.5 deg, 90 % after detection) holds on this stretch
-// but for three figures, whose bounds guard today's against regression: the spinner's rotation
-// (2.1 deg), the runner's position (0.082 m; 0.112 m before the centre from the faces; its
-// offset is 0.012 m: the origin is off, not the tracking) and the runner's rotation (2.5 deg). The
-// runner has 70 poses here, 4.6-2.9 m away, and its rotation figure is aligned at the first, whose
-// own faces give its heading to 11 deg: that pose's heading (3.4 deg off) is most of the figure
-// (1.3 deg with key frames at every frame, whose first pose was 1.7 deg off; over the whole
-// sequence 8.9 deg then, 2.8 now).
+// but for the runner's position (0.084 m; 0.112 m before the centre from the faces; its offset
+// is 0.011 m: the origin is off, not the tracking), whose bound guards today's against
+// regression. The runner has 70 poses here, 4.6-2.9 m away, and its rotation figure (1.0 deg)
+// is aligned at the first: that pose's faces, on all of the label's points, held a stray 6 m
+// off (2.5 deg before their core was taken, and Cauchy weights offline). The spinner: 0.011 m,
+// offset 0.008 m, 0.7 deg (2.1 deg before).
 TEST(Gate, ObjectsOfSequenceFive) {
   const Evaluation e = SimulateRunEvaluate("scenarios/paper/seq5_forward_back_two_boxes.yaml", 300);
   ExpectWithinBounds(e, Bounds{});
-  ObjectBounds spinner;  // 0.017 m, offset 0.016 m, 2.1 deg, 100 % after detection
-  spinner.max_rotation_deg = 4;
-  ExpectObjectWithin(e, 2, spinner);
-  ObjectBounds runner;  // 0.082 m, offset 0.012 m, 2.5 deg, 100 % after detection
+  ExpectObjectWithin(e, 2, ObjectBounds{});  // 0.011 m, offset 0.008 m, 0.7 deg, 100 %
+  ObjectBounds runner;  // 0.084 m, offset 0.011 m, 1.0 deg, 100 % after detection
   runner.max_position_m = 0.1;
-  runner.max_rotation_deg = 4;
   ExpectObjectWithin(e, 1, runner);
 }
 

@@ -115,11 +115,52 @@ double StepVariance(const std::vector<OffsetSample>& samples, const OffsetModel&
          (samples[i].jumped ? model.jump_rad * model.jump_rad : 0);
 }
 
-// The normal equations of the batch solution: the faces' residuals (with their Huber weights),
-// the random walk's steps and the changes of the body's turn rate.
+// The change of the body's turn rate (odometry's turn plus offset) about sample i (0 < i < n - 1):
+// (yaw[i+1] - yaw[i]) / h2 - (yaw[i] - yaw[i-1]) / h1, expected within accel (h1 + h2) / 2. As a
+// residual of the offsets: row . offsets - target.
+struct RateChange {
+  std::vector<std::pair<size_t, double>> row;
+  double target = 0;
+  double sigma = 0;
+  double Residual(const Eigen::VectorXd& offsets) const {
+    double sum = -target;
+    for (const auto& [k, a] : row) sum += a * offsets(long(k));
+    return sum;
+  }
+};
+
+RateChange RateChangeAt(const std::vector<OffsetSample>& samples, const OffsetModel& model,
+                        size_t i) {
+  const double h1 = std::max(samples[i].time_s - samples[i - 1].time_s, 1e-6);
+  const double h2 = std::max(samples[i + 1].time_s - samples[i].time_s, 1e-6);
+  const double odometry_change =
+      (samples[i + 1].odometry_yaw_rad - samples[i].odometry_yaw_rad) / h2 -
+      (samples[i].odometry_yaw_rad - samples[i - 1].odometry_yaw_rad) / h1;
+  return {{{i + 1, 1 / h2}, {i, -1 / h2 - 1 / h1}, {i - 1, 1 / h1}},
+          -odometry_change,
+          model.turn_accel_rad_s2 * (h1 + h2) / 2};
+}
+
+// Whether the batch solution has the turn-rate term at sample i.
+bool HasRateChange(const std::vector<OffsetSample>& samples, const OffsetModel& model, size_t i) {
+  return i > 0 && i + 1 < samples.size() && model.turn_accel_rad_s2 > 0;
+}
+
+// Huber's weight of a residual `r` against `bound` (0: none, weight 1).
+double HuberWeight(double r, double bound) {
+  return bound > 0 && std::abs(r) > bound ? bound / std::abs(r) : 1;
+}
+
+// The per-term weights of the batch solution's iterated reweighting.
+struct OffsetWeights {
+  std::vector<double> face, step, rate;
+  explicit OffsetWeights(size_t n) : face(n, 1), step(n, 1), rate(n, 1) {}
+};
+
+// The normal equations of the batch solution: the faces' residuals, the random walk's steps and
+// the changes of the body's turn rate, each with its robust weight.
 void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetModel& model,
-                       const std::vector<double>& face_weight,
-                       const std::vector<double>& step_weight, Eigen::SparseMatrix<double>* system,
+                       const OffsetWeights& weights, Eigen::SparseMatrix<double>* system,
                        Eigen::VectorXd* rhs) {
   const size_t n = samples.size();
   std::vector<Eigen::Triplet<double>> normal;
@@ -127,53 +168,64 @@ void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetMod
   for (size_t i = 0; i < n; ++i) {
     const OffsetSample& s = samples[i];
     if (s.offset_rad) {
-      AddResidual({{i, 1}}, *s.offset_rad, face_weight[i] / (s.sigma_rad * s.sigma_rad), &normal,
+      AddResidual({{i, 1}}, *s.offset_rad, weights.face[i] / (s.sigma_rad * s.sigma_rad), &normal,
                   rhs);
     }
     if (i == 0) continue;
-    const double h1 = std::max(s.time_s - samples[i - 1].time_s, 1e-6);
-    AddResidual({{i, 1}, {i - 1, -1}}, 0, step_weight[i] / StepVariance(samples, model, i), &normal,
-                rhs);
-    if (i + 1 >= n || !(model.turn_accel_rad_s2 > 0)) continue;
-    // The body's turn rate (odometry's turn plus offset) changes little from one step to the
-    // next: (yaw[i+1] - yaw[i]) / h2 - (yaw[i] - yaw[i-1]) / h1, within accel (h1 + h2) / 2.
-    const double h2 = std::max(samples[i + 1].time_s - s.time_s, 1e-6);
-    const double odometry_change = (samples[i + 1].odometry_yaw_rad - s.odometry_yaw_rad) / h2 -
-                                   (s.odometry_yaw_rad - samples[i - 1].odometry_yaw_rad) / h1;
-    const double sigma = model.turn_accel_rad_s2 * (h1 + h2) / 2;
-    AddResidual({{i + 1, 1 / h2}, {i, -1 / h2 - 1 / h1}, {i - 1, 1 / h1}}, -odometry_change,
-                1 / (sigma * sigma), &normal, rhs);
+    AddResidual({{i, 1}, {i - 1, -1}}, 0, weights.step[i] / StepVariance(samples, model, i),
+                &normal, rhs);
+    if (!HasRateChange(samples, model, i)) continue;
+    const RateChange rate = RateChangeAt(samples, model, i);
+    AddResidual(rate.row, rate.target, weights.rate[i] / (rate.sigma * rate.sigma), &normal, rhs);
   }
   *system = Eigen::SparseMatrix<double>(long(n), long(n));
   system->setFromTriplets(normal.begin(), normal.end());
 }
 
-// The batch solution (offline): least squares over BuildOffsetSystem's terms, the faces' Huber
-// weights by five rounds of reweighting.
+// The faces' weight of a residual `r` of sigma `sigma`: Cauchy where cauchy_sigmas > 0, else
+// Huber.
+double FaceWeight(double r, double sigma, const OffsetModel& model) {
+  if (model.cauchy_sigmas > 0) {
+    const double z = r / (model.cauchy_sigmas * sigma);
+    return 1 / (1 + z * z);
+  }
+  return HuberWeight(r, model.huber_sigmas * sigma);
+}
+
+// The robust weights of every term at the solution `offsets`.
+void Reweight(const std::vector<OffsetSample>& samples, const OffsetModel& model,
+              const Eigen::VectorXd& offsets, OffsetWeights* weights) {
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const OffsetSample& s = samples[i];
+    if (s.offset_rad)
+      weights->face[i] = FaceWeight(offsets(long(i)) - *s.offset_rad, s.sigma_rad, model);
+    if (i > 0 && model.step_huber_sigmas > 0) {
+      weights->step[i] =
+          HuberWeight(offsets(long(i)) - offsets(long(i - 1)),
+                      model.step_huber_sigmas * std::sqrt(StepVariance(samples, model, i)));
+    }
+    if (HasRateChange(samples, model, i) && model.turn_accel_huber_sigmas > 0) {
+      const RateChange rate = RateChangeAt(samples, model, i);
+      weights->rate[i] =
+          HuberWeight(rate.Residual(offsets), model.turn_accel_huber_sigmas * rate.sigma);
+    }
+  }
+}
+
+// The batch solution (offline): least squares over BuildOffsetSystem's terms, the robust weights
+// by five rounds of reweighting.
 std::vector<std::optional<double>> SolveOffsets(const std::vector<OffsetSample>& samples,
                                                 const OffsetModel& model) {
-  std::vector<double> face_weight(samples.size(), 1), step_weight(samples.size(), 1);
+  OffsetWeights weights(samples.size());
   Eigen::VectorXd offsets;
   for (int iteration = 0; iteration < 5; ++iteration) {
     Eigen::SparseMatrix<double> system;
     Eigen::VectorXd rhs;
-    BuildOffsetSystem(samples, model, face_weight, step_weight, &system, &rhs);
+    BuildOffsetSystem(samples, model, weights, &system, &rhs);
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
     if (solver.info() != Eigen::Success) return FilterOffsets(samples, model);
     offsets = solver.solve(rhs);
-    for (size_t i = 0; i < samples.size(); ++i) {
-      const OffsetSample& s = samples[i];
-      if (!s.offset_rad) continue;
-      const double residual = std::abs(offsets(long(i)) - *s.offset_rad);
-      const double bound = model.huber_sigmas * s.sigma_rad;
-      face_weight[i] = residual > bound ? bound / residual : 1;
-    }
-    if (!(model.step_huber_sigmas > 0)) continue;
-    for (size_t i = 1; i < samples.size(); ++i) {
-      const double step = std::abs(offsets(long(i)) - offsets(long(i - 1)));
-      const double bound = model.step_huber_sigmas * std::sqrt(StepVariance(samples, model, i));
-      step_weight[i] = step > bound ? bound / step : 1;
-    }
+    Reweight(samples, model, offsets, &weights);
   }
   std::vector<std::optional<double>> solved(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) solved[i] = offsets(long(i));

@@ -69,22 +69,28 @@ struct OffsetSample {
 
 // How the offset and the body's turn behave.
 struct OffsetModel {
-  double drift_rad_per_sqrt_s = 0;  // the offset is a random walk of this [rad/sqrt(s)]
-  double jump_rad = 0;              // plus a jump of this before each sample marked so [rad]
-  double huber_sigmas = 3;          // an offset farther than this from the estimate pulls no
-                                    // harder than one at the bound [sigmas]
-  double step_huber_sigmas = 0;     // offline: a step of the walk farther than this from none
-                                    // costs no more than linearly (0: quadratic) [sigmas]
-  double turn_accel_rad_s2 = 0;     // offline: the body's turn rate changes by about this much
-                                    // per second (0: no such term) [rad/s^2]
+  double drift_rad_per_sqrt_s = 0;     // the offset is a random walk of this [rad/sqrt(s)]
+  double jump_rad = 0;                 // plus a jump of this before each sample marked so [rad]
+  double huber_sigmas = 3;             // an offset farther than this from the estimate pulls no
+                                       // harder than one at the bound [sigmas]
+  double cauchy_sigmas = 0;            // offline: an offset r sigmas from the estimate weighs
+                                       // 1 / (1 + (r / this)^2) instead (Cauchy), so that a stray
+                                       // pulls less the farther it is (0: Huber as online) [sigmas]
+  double step_huber_sigmas = 0;        // offline: a step of the walk farther than this from none
+                                       // costs no more than linearly (0: quadratic) [sigmas]
+  double turn_accel_rad_s2 = 0;        // offline: the body's turn rate changes by about this much
+                                       // per second (0: no such term) [rad/s^2]
+  double turn_accel_huber_sigmas = 0;  // offline: a change of the turn rate beyond this many
+                                       // sigmas costs linearly: a body holds its turn rate, and
+                                       // now and then turns a corner (0: quadratic) [sigmas]
 };
 
 // The offset per sample, seen through the samples' noisy offsets. Offline, the batch solution:
-// least squares over the faces' residuals (Huber, by iterated reweighting), the random walk's
-// steps and, where turn_accel_rad_s2 > 0, the changes of the body's turn rate (the odometry's
-// turn plus the offset); so a pose draws on the frames before and after it, and the first pose
-// of a segment on the smooth turn of the next ones. Online, the Kalman filter of the random
-// walk (causal). None before the first offset (online) or for a series without one.
+// least squares over the faces' residuals (Huber or Cauchy, by iterated reweighting), the random
+// walk's steps and, where turn_accel_rad_s2 > 0, the changes of the body's turn rate (the
+// odometry's turn plus the offset); so a pose draws on the frames before and after it, and the
+// first pose of a segment on the smooth turn of the next ones. Online, the Kalman filter of the
+// random walk (causal). None before the first offset (online) or for a series without one.
 std::vector<std::optional<double>> SmoothOffsets(const std::vector<OffsetSample>& samples,
                                                  const OffsetModel& model, bool online);
 

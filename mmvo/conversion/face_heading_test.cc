@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace mmvo {
@@ -143,6 +145,86 @@ TEST(FaceHeading, AnOutlierPullsNoHarderThanTheBound) {
   const auto plain = SmoothOffsets(samples, Model(0.5 * kDeg, 0, 1000), true);
   EXPECT_LT(std::abs(Deg(huber[20])), 0.5);
   EXPECT_GT(std::abs(Deg(plain[20])), 2);
+}
+
+TEST(FaceHeading, OfflineACauchyStrayPullsLessTheFartherItIs) {
+  // Sure headings at 0 (sigma 1 deg), one stray at 15 deg: Huber at 3 sigmas still weighs it by
+  // 3 / 15; Cauchy at 2 sigmas by 1 / (1 + 7.5^2), about 1/57.
+  std::vector<std::optional<double>> offsets(30, 0.0);
+  offsets[20] = 15.0;
+  const auto samples = Samples(offsets, std::vector<double>(30, 1));
+  OffsetModel model = Model(2 * kDeg, 0, 3);
+  const double huber = Deg(SmoothOffsets(samples, model, false)[20]);
+  model.cauchy_sigmas = 2;
+  const double cauchy = Deg(SmoothOffsets(samples, model, false)[20]);
+  EXPECT_GT(huber, 0.4);
+  EXPECT_LT(cauchy, 0.1);
+  // Near ones weigh almost fully: a heading at 1 sigma weighs 1 / 1.25.
+  offsets[20] = 1.0;
+  const double near =
+      Deg(SmoothOffsets(Samples(offsets, std::vector<double>(30, 1)), model, false)[20]);
+  EXPECT_GT(near, 0.05);
+}
+
+// A body that drives straight for 2 s, turns a corner at 90 deg/s for 1 s and drives on for 2 s,
+// seen by an exact odometry and by faces at the true offset, 0 (sigma 3 deg), every frame.
+std::vector<OffsetSample> CornerSamples() {
+  std::vector<OffsetSample> samples =
+      Samples(std::vector<std::optional<double>>(150, 0.0), std::vector<double>(150, 3));
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const double t = samples[i].time_s;
+    samples[i].odometry_yaw_rad = 90 * kDeg * std::clamp(t - 2, 0.0, 1.0);
+  }
+  return samples;
+}
+
+double RmsDeg(const std::vector<std::optional<double>>& offsets) {
+  double sum = 0;
+  for (const auto& o : offsets) sum += Deg(o) * Deg(o);
+  return std::sqrt(sum / double(offsets.size()));
+}
+
+TEST(FaceHeading, ARobustTurnRateTermLetsABodyTurnACorner) {
+  // A turn rate held to 30 deg/s^2: quadratic, the corner's two jumps of 90 deg/s are smoothed
+  // over by the offsets (they move degrees off the true 0); Huber at 1 sigma, each jump costs
+  // linearly and the faces hold the offsets near 0.
+  OffsetModel model = Model(5 * kDeg, 0, 3);
+  model.turn_accel_rad_s2 = 30 * kDeg;
+  const double quadratic = RmsDeg(SmoothOffsets(CornerSamples(), model, false));
+  model.turn_accel_huber_sigmas = 1;
+  const double robust = RmsDeg(SmoothOffsets(CornerSamples(), model, false));
+  EXPECT_GT(quadratic, 2.0);
+  EXPECT_LT(robust, 0.5 * quadratic);
+}
+
+TEST(FaceHeading, ARobustTurnRateTermStillSmoothsANoisyOdometry) {
+  // A constant spin of 25 deg/s whose odometry is noisy (1 deg per frame, independent), with no
+  // faces but at the first and last frames: the turn-rate term carries the spin, quadratic or
+  // robust alike (the noise lies within its sigmas).
+  std::mt19937 random(3);
+  std::normal_distribution<double> noise(0, 1);
+  std::vector<std::optional<double>> faces(90);
+  std::vector<double> truth;
+  std::vector<OffsetSample> samples = Samples(faces, std::vector<double>(90, 1));
+  samples.front().offset_rad = 0, samples.back().offset_rad = 0;
+  for (auto& s : samples) {
+    const double error = noise(random) * kDeg;
+    s.odometry_yaw_rad = 25 * kDeg * s.time_s + error;
+    truth.push_back(-error);  // the offset that puts the body back on its spin
+  }
+  auto rms_error = [&](const std::vector<std::optional<double>>& offsets) {
+    double sum = 0;
+    for (size_t i = 0; i < offsets.size(); ++i)
+      sum += std::pow(Deg(offsets[i]) - truth[i] / kDeg, 2);
+    return std::sqrt(sum / double(offsets.size()));
+  };
+  OffsetModel model = Model(5 * kDeg, 0, 3);
+  model.turn_accel_rad_s2 = 30 * kDeg;
+  const double quadratic = rms_error(SmoothOffsets(samples, model, false));
+  model.turn_accel_huber_sigmas = 1;
+  const double robust = rms_error(SmoothOffsets(samples, model, false));
+  EXPECT_LT(quadratic, 0.6) << "the odometry alone is 1 deg off per frame";
+  EXPECT_LT(robust, 0.6);
 }
 
 TEST(FaceHeading, AMarkedJumpIsNotSmoothedOver) {

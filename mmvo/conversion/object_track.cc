@@ -93,6 +93,8 @@ std::string ObjectTrackOptions::Check() const {
   if (!(face_heading_min_sigma_deg > 0)) return "face_heading_min_sigma_deg must be > 0";
   if (!(face_heading_drift_deg > 0)) return "face_heading_drift_deg must be > 0";
   if (!(face_heading_huber > 0)) return "face_heading_huber must be > 0";
+  if (!(face_heading_cauchy >= 0)) return "face_heading_cauchy must be >= 0";
+  if (!(face_heading_turn_accel_huber >= 0)) return "face_heading_turn_accel_huber must be >= 0";
   if (!(face_heading_step_huber >= 0)) return "face_heading_step_huber must be >= 0";
   if (!(face_heading_recentre_min_share >= 0 && face_heading_recentre_min_share <= 1)) {
     return "face_heading_recentre_min_share must be in [0, 1]";
@@ -343,7 +345,7 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       for (size_t i = 0; i < usable.size(); ++i) {
         if (usable[i]) started_from.push_back(int(i));
       }
-      poses_.back().faces = Faces(frame, started_from, world_from_cam, floor_in_cam);
+      poses_.back().faces = Faces(frame, started_from, world_from_cam, floor_in_cam, true);
       poses_.back().points = RayPoints(frame, started_from, world_from_cam);
       return true;
     }
@@ -375,7 +377,7 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
     }
     anchored_ = true;
     Record(frame, r.ref_from_cam, world_from_cam, r.keyframe);
-    poses_.back().faces = Faces(frame, r.inlier_features, world_from_cam, floor_in_cam);
+    poses_.back().faces = Faces(frame, r.inlier_features, world_from_cam, floor_in_cam, false);
     poses_.back().points = RayPoints(frame, r.inlier_features, world_from_cam);
     // The second pose of a segment is the first against its map, whose turn may be off by what
     // the first frame's points leave open; a pose found again, by what the match leaves open.
@@ -387,9 +389,11 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
   return tracked;
 }
 
-std::optional<FaceHeading> ObjectTrack::Faces(
-    const StereoFrame& frame, const std::vector<int>& features, const Pose3& world_from_cam,
-    const std::optional<GroundPlane>& floor_in_cam) const {
+std::optional<FaceHeading> ObjectTrack::Faces(const StereoFrame& frame,
+                                              const std::vector<int>& features,
+                                              const Pose3& world_from_cam,
+                                              const std::optional<GroundPlane>& floor_in_cam,
+                                              bool first_frame) const {
   if (!options_.face_heading || !floor_in_cam) return std::nullopt;
   std::vector<Vec3> points_world;
   std::vector<double> sigmas_z;
@@ -400,10 +404,10 @@ std::optional<FaceHeading> ObjectTrack::Faces(
     sigmas_z.push_back(feature.sigma_z_m);
   }
   if (points_world.empty()) return std::nullopt;
-  return MeasureFaceHeading(points_world, QuantileInPlace(sigmas_z, 0.5),
-                            world_from_cam.linear() * floor_in_cam->up.normalized(),
-                            options_.origin, options_.face_heading_min_points,
-                            options_.face_heading_min_fit);
+  const Vec3 up = world_from_cam.linear() * floor_in_cam->up.normalized();
+  if (first_frame) points_world = CorePoints(points_world, up, options_.origin);
+  return MeasureFaceHeading(points_world, QuantileInPlace(sigmas_z, 0.5), up, options_.origin,
+                            options_.face_heading_min_points, options_.face_heading_min_fit);
 }
 
 std::vector<RayPoint> ObjectTrack::RayPoints(const StereoFrame& frame,
@@ -495,8 +499,10 @@ void ObjectTrack::TurnOntoFaces(Trajectory* trajectory, const std::vector<size_t
   model.drift_rad_per_sqrt_s = options_.face_heading_drift_deg * M_PI / 180;
   model.jump_rad = options_.face_heading_jump_deg * M_PI / 180;
   model.huber_sigmas = options_.face_heading_huber;
+  model.cauchy_sigmas = options_.face_heading_cauchy;
   model.step_huber_sigmas = options_.face_heading_step_huber;
   model.turn_accel_rad_s2 = options_.face_heading_turn_accel_deg_s2 * M_PI / 180;
+  model.turn_accel_huber_sigmas = options_.face_heading_turn_accel_huber;
   // Offline, the path gives the heading where the faces are not seen (travel_heading).
   const std::optional<double> crab =
       online ? std::nullopt : TravelCrab(*trajectory, pose_index, on_floor);

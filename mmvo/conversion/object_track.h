@@ -70,19 +70,25 @@ struct ObjectTrackOptions {
   // frame, give the box's heading up to a quarter turn; a smoother of its differences from the
   // odometry's turns the box_centre poses of segments on the floor onto it.
   bool face_heading = true;
-  int face_heading_min_points = 30;         // a frame with fewer points gives no heading
+  int face_heading_min_points = 25;         // a frame with fewer points gives no heading
   double face_heading_min_fit = 0.5;        // nor one whose points line a box's sides worse [0..1]
   double face_heading_min_sigma_deg = 0.3;  // a heading is never taken as surer than this [deg]
   double face_heading_drift_deg = 5;  // the odometry's turn drifts as a random walk of this much
                                       // per square root of a second [deg/sqrt(s)]
   double face_heading_jump_deg = 10;  // and may jump by this much where the pose jumped [deg]
-  double face_heading_turn_accel_deg_s2 = 100;  // offline, a body's turn rate changes by about
-                                                // this much per second (0: free) [deg/s^2]
+  double face_heading_turn_accel_deg_s2 = 30;  // offline, a body's turn rate changes by about
+                                               // this much per second (0: free) [deg/s^2]
+  double face_heading_turn_accel_huber = 1;    // offline, a change beyond this many sigmas costs
+                                               // linearly: bodies hold their turn rate and now
+                                               // and then turn a corner (0: quadratic) [sigmas]
   double face_heading_step_huber = 3;  // offline, a step of the offset's walk beyond this many
                                        // sigmas costs linearly: the odometry's turn holds still
                                        // and jumps now and then (0: quadratic) [sigmas]
-  double face_heading_huber = 3;       // a heading farther than this many sigmas from the
-                                       // smoother's prediction pulls it no harder [sigmas]
+  double face_heading_huber = 3;       // online, a heading farther than this many sigmas from
+                                       // the filter's prediction pulls it no harder [sigmas]
+  double face_heading_cauchy = 2;      // offline, a heading r sigmas from the solution weighs
+                                       // 1 / (1 + (r / this)^2): a stray pulls the less, the
+                                       // farther it is (0: Huber at face_heading_huber) [sigmas]
   // Offline, the box_centre origin of each segment on the floor is fitted again to its points
   // as the turned poses place them (each by the frame that last refined it, among the frames
   // whose faces were measured), when those are at least this share of its points.
@@ -216,9 +222,13 @@ class ObjectTrack {
               bool keyframe);
   std::vector<Vec3> Points(const Segment& segment) const;
   // The faces of the frame's tracked stereo points (none without a floor or enough points).
+  // A segment's first frame has no pose inliers yet, only the label's points: of those, the
+  // core (CorePoints) counts, so that a stray metres away neither turns the faces nor widens
+  // their spread (which would make the heading look the surer).
   std::optional<FaceHeading> Faces(const StereoFrame& frame, const std::vector<int>& features,
                                    const Pose3& world_from_cam,
-                                   const std::optional<GroundPlane>& floor_in_cam) const;
+                                   const std::optional<GroundPlane>& floor_in_cam,
+                                   bool first_frame) const;
   // The offsets of trajectory poses [first, end) (one segment) from their faces, about `up`;
   // with `crab`, also from the path of the poses whose faces were not seen (travel_heading).
   std::vector<OffsetSample> OffsetSamples(const Trajectory& trajectory,
