@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "mmvo/conversion/floor_motion.h"
@@ -45,6 +46,24 @@ Vec3 MapCentroid(const LocalMap& map) {
   Vec3 sum = Vec3::Zero();
   for (const auto& [id, point] : map.points()) sum += point.position_ref;
   return map.points().empty() ? sum : Vec3(sum / double(map.points().size()));
+}
+
+// The median depth sigma of the features' stereo points (infinity for none) [m].
+double MedianSigmaZ(const StereoFrame& frame, const std::vector<int>& features) {
+  std::vector<double> sigma;
+  for (int f : features) {
+    const FrameFeature& feature = frame.features[size_t(f)];
+    if (feature.HasStereo()) sigma.push_back(feature.sigma_z_m);
+  }
+  return sigma.empty() ? std::numeric_limits<double>::infinity() : QuantileInPlace(sigma, 0.5);
+}
+
+std::vector<int> FlaggedIndices(const std::vector<uint8_t>& flags) {
+  std::vector<int> indices;
+  for (size_t i = 0; i < flags.size(); ++i) {
+    if (flags[i]) indices.push_back(int(i));
+  }
+  return indices;
 }
 
 }  // namespace
@@ -118,6 +137,7 @@ std::string ObjectTrackOptions::Check() const {
   if (travel_heading_min_frames < 1) return "travel_heading_min_frames must be >= 1";
   if (!(travel_heading_max_spread_deg >= 0)) return "travel_heading_max_spread_deg must be >= 0";
   if (!(travel_heading_min_sigma_deg > 0)) return "travel_heading_min_sigma_deg must be > 0";
+  if (!(on_floor_max_sigma_z_m >= 0)) return "on_floor_max_sigma_z_m must be >= 0";
   if (!(on_floor_max_tilt_deg >= 0 && on_floor_max_tilt_deg <= 180)) {
     return "on_floor_max_tilt_deg must be in [0, 180]";
   }
@@ -250,11 +270,7 @@ int ObjectTrack::GateFarFeatures(const StereoFrame& frame, std::vector<uint8_t>*
 bool ObjectTrack::NearEnoughToStart(const StereoFrame& frame,
                                     const std::vector<uint8_t>& usable) const {
   if (options_.start_max_sigma_z_m <= 0) return true;
-  std::vector<double> sigma;
-  for (size_t f = 0; f < frame.features.size(); ++f) {
-    if (usable[f] && frame.features[f].HasStereo()) sigma.push_back(frame.features[f].sigma_z_m);
-  }
-  return !sigma.empty() && QuantileInPlace(sigma, 0.5) <= options_.start_max_sigma_z_m;
+  return MedianSigmaZ(frame, FlaggedIndices(usable)) <= options_.start_max_sigma_z_m;
 }
 
 std::vector<Vec3> ObjectTrack::Points(const Segment& segment) const {
@@ -341,12 +357,10 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       anchored_ = true;
       Record(frame, r.ref_from_cam, world_from_cam, true);
       // The map starts from all of the frame's stereo points of the body.
-      std::vector<int> started_from;
-      for (size_t i = 0; i < usable.size(); ++i) {
-        if (usable[i]) started_from.push_back(int(i));
-      }
+      const std::vector<int> started_from = FlaggedIndices(usable);
       poses_.back().faces = Faces(frame, started_from, world_from_cam, floor_in_cam, true);
       poses_.back().points = RayPoints(frame, started_from, world_from_cam);
+      poses_.back().sigma_z_m = MedianSigmaZ(frame, started_from);
       return true;
     }
     std::optional<Pose3> found_at;
@@ -379,6 +393,7 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
     Record(frame, r.ref_from_cam, world_from_cam, r.keyframe);
     poses_.back().faces = Faces(frame, r.inlier_features, world_from_cam, floor_in_cam, false);
     poses_.back().points = RayPoints(frame, r.inlier_features, world_from_cam);
+    poses_.back().sigma_z_m = MedianSigmaZ(frame, r.inlier_features);
     // The second pose of a segment is the first against its map, whose turn may be off by what
     // the first frame's points leave open; a pose found again, by what the match leaves open.
     poses_.back().jumped = found_at || poses_.size() == size_t(segments_.back().first_pose) + 2;
@@ -708,13 +723,19 @@ ObjectShape ObjectTrack::FinalShape(int segment, OriginMethod method) const {
 }
 
 std::vector<bool> ObjectTrack::OnFloorSegments() const {
-  std::vector<std::vector<double>> tilts(segments_.size());
+  // Per segment, the tilts of all its poses and of those near enough to count.
+  std::vector<std::vector<double>> tilts(segments_.size()), near_tilts(segments_.size());
+  const double max_sigma = options_.on_floor_max_sigma_z_m;
   for (const ObjectPose& p : poses_) {
     const Segment& segment = segments_[size_t(p.segment)];
     if (!segment.floor_ref) continue;
     const Pose3& start = poses_[size_t(segment.first_pose)].world_from_ref;
-    tilts[size_t(p.segment)].push_back(
-        TiltChange(p.world_from_ref, start, start.linear() * segment.floor_ref->up));
+    const double tilt = TiltChange(p.world_from_ref, start, start.linear() * segment.floor_ref->up);
+    tilts[size_t(p.segment)].push_back(tilt);
+    if (max_sigma > 0 && p.sigma_z_m <= max_sigma) near_tilts[size_t(p.segment)].push_back(tilt);
+  }
+  for (size_t s = 0; s < segments_.size(); ++s) {
+    if (!near_tilts[s].empty()) tilts[s] = near_tilts[s];
   }
   std::vector<bool> on_floor(segments_.size(), false);
   for (size_t s = 0; s < segments_.size(); ++s) {

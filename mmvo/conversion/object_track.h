@@ -63,9 +63,12 @@ struct ObjectTrackOptions {
   bool on_floor = true;  // bodies move on the floor (turn about up, slide along it): their poses
                          // drop the tilt and height changes the odometry estimated (floor_motion.h;
                          // needs the floor, i.e. the robot's start pose)
-  double on_floor_max_tilt_deg = 15;  // but a segment whose estimate tilted farther than this
-                                      // (90th percentile of its poses) is taken as not on the
-                                      // floor (tumbling) and keeps six degrees of freedom [deg]
+  double on_floor_max_tilt_deg = 15;    // but a segment whose estimate tilted farther than this
+                                        // (90th percentile of its poses) is taken as not on the
+                                        // floor (tumbling) and keeps six degrees of freedom [deg]
+  double on_floor_max_sigma_z_m = 0.1;  // the tilt counts over the poses whose points' median
+                                        // depth sigma is at most this (all where none is; 0:
+                                        // all): a far body's odometry drifts in tilt [m]
   // The heading of the faces (face_heading.h): each frame's tracked stereo points, in the ground
   // frame, give the box's heading up to a quarter turn; a smoother of its differences from the
   // odometry's turns the box_centre poses of segments on the floor onto it.
@@ -144,6 +147,7 @@ struct ObjectPose {
   std::optional<FaceHeading> faces;  // the faces of the frame's tracked points (face_heading)
   std::vector<RayPoint> points;      // those points in the ground frame (face_centre)
   Vec3 camera_world = Vec3::Zero();  // the robot's camera centre of the frame
+  double sigma_z_m = 0;              // the median depth sigma of the frame's points of the body [m]
   bool jumped = false;  // the odometry's turn may have jumped since the pose before: the second
                         // pose of a segment (the first against its map), or one found again
 };

@@ -612,6 +612,41 @@ TEST(ObjectTrack, ASegmentStartsOnlyWhereTheDepthIsSureEnough) {
   EXPECT_NE(bad.Check().find("start_max_sigma_z_m"), std::string::npos);
 }
 
+// As BoxPose, and from frame 40 it tips (2 degrees per frame about the corridor's cross axis,
+// up to 38 degrees).
+Pose3 TipAtFortyPose(int frame, double side) {
+  const Pose3 pose = BoxPose(frame, side);
+  if (frame < 40) return pose;
+  return MakePose(AxisAngle(Vec3(1, 0, 0), 2.0 * (frame - 40) * M_PI / 180) * pose.linear(),
+                  pose.translation());
+}
+
+TEST(ObjectTrack, ATiltSeenOnlyOnFarPosesDoesNotTakeABodyOffTheFloor) {
+  // The tip's frames have their box depths taken as sure to 0.5 m only (as far bodies' are,
+  // whose odometry drifts in tilt): with the default on_floor_max_sigma_z_m the segment's tilt
+  // counts over its sure poses alone, and it stays on the floor; with 0 it counts over all.
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  for (double max_sigma : {0.1, 0.0}) {
+    ObjectTrackOptions options = SeeThrough();
+    options.on_floor_max_sigma_z_m = max_sigma;
+    ObjectTrack track(StereoRig{}, options);
+    for (int i = 0; i < 60; ++i) {
+      Scene s = Observe(corridor, boxes, {0.0}, i, {}, TipAtFortyPose);
+      std::vector<uint8_t> usable(s.labels.size());
+      for (size_t f = 0; f < usable.size(); ++f) {
+        usable[f] = s.labels[f] == 1;
+        if (usable[f] && i >= 40) s.frame.features[f].sigma_z_m = 0.5;
+      }
+      ASSERT_TRUE(track.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) << i;
+    }
+    EXPECT_EQ(track.OnFloorSegments(), std::vector<bool>{max_sigma > 0}) << max_sigma;
+  }
+  ObjectTrackOptions bad;
+  bad.on_floor_max_sigma_z_m = -0.1;
+  EXPECT_NE(bad.Check().find("on_floor_max_sigma_z_m"), std::string::npos);
+}
+
 TEST(ObjectTrackOptions, BadValuesAreRejected) {
   ObjectTrackOptions o;
   EXPECT_EQ(o.Check(), "");
