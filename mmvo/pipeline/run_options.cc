@@ -228,6 +228,7 @@ FieldList Fields(RunOptions& o) {
       {"tracking.object_extent_m", &t.object_extent_m},
       {"tracking.retire_after_keyframes", &t.retire_after_keyframes},
       {"tracking.ground_band_m", &t.ground_band_m},
+      {"tracking.mover_box_margin_m", &t.mover_box_margin_m},
   };
   fields.insert(fields.end(), tracking.begin(), tracking.end());
   AddObjectFields(o.objects, &fields);

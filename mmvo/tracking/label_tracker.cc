@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -11,6 +12,25 @@
 
 namespace mmvo {
 namespace {
+
+// A mover's box needs this many of its stereo points in the frame: fewer say little of it.
+constexpr size_t kMinMoverBoxPoints = 5;
+
+// The box of the points' `trim`..(1 - trim) quantiles along each axis, grown by `margin_m`.
+Eigen::AlignedBox3d TrimmedBox(const std::vector<Vec3>& points, double trim, double margin_m) {
+  Eigen::AlignedBox3d box;
+  std::vector<double> values(points.size());
+  const size_t lo = size_t(trim * double(points.size() - 1));
+  const size_t hi = points.size() - 1 - lo;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (size_t i = 0; i < points.size(); ++i) values[i] = points[i][axis];
+    std::nth_element(values.begin(), values.begin() + lo, values.end());
+    box.min()[axis] = values[lo] - margin_m;
+    std::nth_element(values.begin(), values.begin() + hi, values.end());
+    box.max()[axis] = values[hi] + margin_m;
+  }
+  return box;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -136,6 +156,7 @@ std::string LabelTrackerOptions::Check() const {
   if (!(object_extent_m > 0)) return "object_extent_m must be > 0";
   if (retire_after_keyframes < 1) return "retire_after_keyframes must be >= 1";
   if (!(ground_band_m >= 0)) return "ground_band_m must be >= 0";
+  if (!(mover_box_margin_m >= 0)) return "mover_box_margin_m must be >= 0";
   if (split_labels != 0 && split_labels != 1) return "split_labels must be 0 or 1";
   if (rescan_confirms != 0 && rescan_confirms != 1) return "rescan_confirms must be 0 or 1";
   if (!(rescan_min_share > 0 && rescan_min_share <= 1)) return "rescan_min_share must be in (0, 1]";
@@ -324,6 +345,27 @@ void LabelTracker::Publish(const StereoFrame& frame, const std::vector<int>& lab
     const bool unlabelled_usable = !frame.FromFocus(f);
     out->static_usable[f] =
         label == LabelRegistry::kStatic || (label == LabelRegistry::kNoLabel && unlabelled_usable);
+  }
+  if (options_.mover_box_margin_m > 0) LeaveOutMoverBoxes(frame, options_.mover_box_margin_m, out);
+}
+
+void LeaveOutMoverBoxes(const StereoFrame& frame, double margin_m, FrameLabels* out) {
+  std::map<int, std::vector<Vec3>> points;
+  for (size_t f = 0; f < out->labels.size(); ++f) {
+    if (out->labels[f] > LabelRegistry::kStatic && frame.features[f].HasStereo()) {
+      points[out->labels[f]].push_back(frame.features[f].point_cam);
+    }
+  }
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (auto& [label, label_points] : points) {
+    if (label_points.size() < kMinMoverBoxPoints) continue;
+    boxes.push_back(TrimmedBox(label_points, 0.05, margin_m));
+  }
+  for (size_t f = 0; f < out->labels.size() && !boxes.empty(); ++f) {
+    if (!out->static_usable[f] || !frame.features[f].HasStereo()) continue;
+    for (const Eigen::AlignedBox3d& box : boxes) {
+      if (box.contains(frame.features[f].point_cam)) out->static_usable[f] = 0;
+    }
   }
 }
 

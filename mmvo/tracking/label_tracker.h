@@ -89,6 +89,11 @@ struct LabelTrackerOptions {
                                     // predicted pose puts it, Process' `ground`) whose mover label
                                     // only its neighbours gave it (kNN) is static: the floor does
                                     // not move, and what moves stands on it; 0: no floor prior [m]
+  double mover_box_margin_m = 0;    // > 0: a static or unlabelled stereo point inside a mover's
+                                    // box (its frame points' 5-95 % extent in the camera, grown by
+                                    // this) is not used for the robot's pose; a mover that stops
+                                    // loses points to the static label, which move when it goes
+                                    // on; off by default (docs/tracking.md: mixed figures) [m]
   std::string Check() const;        // empty when valid
 };
 
@@ -116,6 +121,11 @@ struct FrameLabels {
   int motions = -1;               // motions the segmentation found (key frames only)
   TrackerTimings timings;
 };
+
+// Clears `static_usable` of the stereo points inside the box of a mover's points in `frame`
+// (its labels in `labels->labels`, at least five stereo points: their 5-95 % extent along each
+// camera axis, grown by `margin_m`).
+void LeaveOutMoverBoxes(const StereoFrame& frame, double margin_m, FrameLabels* labels);
 
 class LabelTracker {
  public:

@@ -260,5 +260,38 @@ TEST(LabelTracker, RefusesInvalidOptions) {
   EXPECT_NE(o.Check().find("split: link_m"), std::string::npos) << o.Check();
 }
 
+// A mover that stops loses points to the static label; the robot must not use those (they
+// move when it goes on). The box of a mover's points (5-95 % per axis, grown by the margin)
+// leaves them out: analytic cases on hand-made features.
+TEST(LeaveOutMoverBoxes, StaticPointsInsideAMoversBoxAreNotUsable) {
+  StereoFrame frame;
+  FrameLabels labels;
+  const auto add = [&](const Vec3& point, int label, bool stereo) {
+    FrameFeature feature;
+    feature.point_cam = point;
+    feature.u_right = stereo ? 100 : -1;
+    frame.features.push_back(feature);
+    labels.labels.push_back(label);
+    labels.static_usable.push_back(label <= 0 ? 1 : 0);
+  };
+  // The mover's points span x, y in [-0.5, 0.5] and z in [3, 4] (eleven on a diagonal).
+  for (int i = 0; i <= 10; ++i) add(Vec3(-0.5 + 0.1 * i, -0.5 + 0.1 * i, 3 + 0.1 * i), 2, true);
+  add(Vec3(0.55, 0, 3.5), 0, true);  // static, within the 0.1 m margin: left out
+  add(Vec3(0, 0, 4.05), -1, true);   // unlabelled, within the margin: left out
+  add(Vec3(0.65, 0, 3.5), 0, true);  // static, beyond the margin: kept
+  add(Vec3(0, 0, 2.5), 0, true);     // static, in front of the box: kept
+  add(Vec3(0, 0, 3.5), 0, false);    // no stereo point to place: kept
+  LeaveOutMoverBoxes(frame, 0.1, &labels);
+  const std::vector<uint8_t> expected_tail = {0, 0, 1, 1, 1};
+  EXPECT_EQ(std::vector<uint8_t>(labels.static_usable.end() - 5, labels.static_usable.end()),
+            expected_tail);
+  // With four points the mover says too little of its box: nothing is left out.
+  FrameLabels few = labels;
+  for (size_t f = 4; f <= 10; ++f) few.labels[f] = 3 + int(f);  // seven labels of one point
+  std::fill(few.static_usable.end() - 5, few.static_usable.end(), 1);
+  LeaveOutMoverBoxes(frame, 0.1, &few);
+  EXPECT_EQ(std::count(few.static_usable.end() - 5, few.static_usable.end(), 1), 5);
+}
+
 }  // namespace
 }  // namespace mmvo
