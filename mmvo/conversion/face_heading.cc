@@ -3,6 +3,7 @@
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "mmvo/geometry/ground_plane.h"
 
@@ -141,9 +142,13 @@ RateChange RateChangeAt(const std::vector<OffsetSample>& samples, const OffsetMo
           model.turn_accel_rad_s2 * (h1 + h2) / 2};
 }
 
-// Whether the batch solution has the turn-rate term at sample i.
-bool HasRateChange(const std::vector<OffsetSample>& samples, const OffsetModel& model, size_t i) {
-  return i > 0 && i + 1 < samples.size() && model.turn_accel_rad_s2 > 0;
+// The batch solution's turn-rate terms, per sample (none at the ends or without the term).
+std::vector<std::optional<RateChange>> RateChanges(const std::vector<OffsetSample>& samples,
+                                                   const OffsetModel& model) {
+  std::vector<std::optional<RateChange>> rates(samples.size());
+  if (!(model.turn_accel_rad_s2 > 0)) return rates;
+  for (size_t i = 1; i + 1 < samples.size(); ++i) rates[i] = RateChangeAt(samples, model, i);
+  return rates;
 }
 
 // Huber's weight of a residual `r` against `bound` (0: none, weight 1).
@@ -160,6 +165,7 @@ struct OffsetWeights {
 // The normal equations of the batch solution: the faces' residuals, the random walk's steps and
 // the changes of the body's turn rate, each with its robust weight.
 void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetModel& model,
+                       const std::vector<std::optional<RateChange>>& rates,
                        const OffsetWeights& weights, Eigen::SparseMatrix<double>* system,
                        Eigen::VectorXd* rhs) {
   const size_t n = samples.size();
@@ -174,8 +180,8 @@ void BuildOffsetSystem(const std::vector<OffsetSample>& samples, const OffsetMod
     if (i == 0) continue;
     AddResidual({{i, 1}, {i - 1, -1}}, 0, weights.step[i] / StepVariance(samples, model, i),
                 &normal, rhs);
-    if (!HasRateChange(samples, model, i)) continue;
-    const RateChange rate = RateChangeAt(samples, model, i);
+    if (!rates[i]) continue;
+    const RateChange& rate = *rates[i];
     AddResidual(rate.row, rate.target, weights.rate[i] / (rate.sigma * rate.sigma), &normal, rhs);
   }
   *system = Eigen::SparseMatrix<double>(long(n), long(n));
@@ -194,7 +200,8 @@ double FaceWeight(double r, double sigma, const OffsetModel& model) {
 
 // The robust weights of every term at the solution `offsets`.
 void Reweight(const std::vector<OffsetSample>& samples, const OffsetModel& model,
-              const Eigen::VectorXd& offsets, OffsetWeights* weights) {
+              const std::vector<std::optional<RateChange>>& rates, const Eigen::VectorXd& offsets,
+              OffsetWeights* weights) {
   for (size_t i = 0; i < samples.size(); ++i) {
     const OffsetSample& s = samples[i];
     if (s.offset_rad)
@@ -204,10 +211,9 @@ void Reweight(const std::vector<OffsetSample>& samples, const OffsetModel& model
           HuberWeight(offsets(long(i)) - offsets(long(i - 1)),
                       model.step_huber_sigmas * std::sqrt(StepVariance(samples, model, i)));
     }
-    if (HasRateChange(samples, model, i) && model.turn_accel_huber_sigmas > 0) {
-      const RateChange rate = RateChangeAt(samples, model, i);
+    if (rates[i] && model.turn_accel_huber_sigmas > 0) {
       weights->rate[i] =
-          HuberWeight(rate.Residual(offsets), model.turn_accel_huber_sigmas * rate.sigma);
+          HuberWeight(rates[i]->Residual(offsets), model.turn_accel_huber_sigmas * rates[i]->sigma);
     }
   }
 }
@@ -217,15 +223,16 @@ void Reweight(const std::vector<OffsetSample>& samples, const OffsetModel& model
 std::vector<std::optional<double>> SolveOffsets(const std::vector<OffsetSample>& samples,
                                                 const OffsetModel& model) {
   OffsetWeights weights(samples.size());
+  const std::vector<std::optional<RateChange>> rates = RateChanges(samples, model);
   Eigen::VectorXd offsets;
   for (int iteration = 0; iteration < 5; ++iteration) {
     Eigen::SparseMatrix<double> system;
     Eigen::VectorXd rhs;
-    BuildOffsetSystem(samples, model, weights, &system, &rhs);
+    BuildOffsetSystem(samples, model, rates, weights, &system, &rhs);
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
     if (solver.info() != Eigen::Success) return FilterOffsets(samples, model);
     offsets = solver.solve(rhs);
-    Reweight(samples, model, offsets, &weights);
+    Reweight(samples, model, rates, offsets, &weights);
   }
   std::vector<std::optional<double>> solved(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) solved[i] = offsets(long(i));

@@ -358,9 +358,10 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       Record(frame, r.ref_from_cam, world_from_cam, true);
       // The map starts from all of the frame's stereo points of the body.
       const std::vector<int> started_from = FlaggedIndices(usable);
-      poses_.back().faces = Faces(frame, started_from, world_from_cam, floor_in_cam, true);
-      poses_.back().points = RayPoints(frame, started_from, world_from_cam);
       poses_.back().sigma_z_m = MedianSigmaZ(frame, started_from);
+      poses_.back().faces =
+          Faces(frame, started_from, poses_.back().sigma_z_m, world_from_cam, floor_in_cam, true);
+      poses_.back().points = RayPoints(frame, started_from, world_from_cam);
       return true;
     }
     std::optional<Pose3> found_at;
@@ -391,9 +392,10 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
     }
     anchored_ = true;
     Record(frame, r.ref_from_cam, world_from_cam, r.keyframe);
-    poses_.back().faces = Faces(frame, r.inlier_features, world_from_cam, floor_in_cam, false);
-    poses_.back().points = RayPoints(frame, r.inlier_features, world_from_cam);
     poses_.back().sigma_z_m = MedianSigmaZ(frame, r.inlier_features);
+    poses_.back().faces = Faces(frame, r.inlier_features, poses_.back().sigma_z_m, world_from_cam,
+                                floor_in_cam, false);
+    poses_.back().points = RayPoints(frame, r.inlier_features, world_from_cam);
     // The second pose of a segment is the first against its map, whose turn may be off by what
     // the first frame's points leave open; a pose found again, by what the match leaves open.
     poses_.back().jumped = found_at || poses_.size() == size_t(segments_.back().first_pose) + 2;
@@ -405,23 +407,20 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
 }
 
 std::optional<FaceHeading> ObjectTrack::Faces(const StereoFrame& frame,
-                                              const std::vector<int>& features,
+                                              const std::vector<int>& features, double sigma_z_m,
                                               const Pose3& world_from_cam,
                                               const std::optional<GroundPlane>& floor_in_cam,
                                               bool first_frame) const {
   if (!options_.face_heading || !floor_in_cam) return std::nullopt;
   std::vector<Vec3> points_world;
-  std::vector<double> sigmas_z;
   for (int i : features) {
     const FrameFeature& feature = frame.features[size_t(i)];
-    if (!feature.HasStereo()) continue;
-    points_world.push_back(world_from_cam * feature.point_cam);
-    sigmas_z.push_back(feature.sigma_z_m);
+    if (feature.HasStereo()) points_world.push_back(world_from_cam * feature.point_cam);
   }
   if (points_world.empty()) return std::nullopt;
   const Vec3 up = world_from_cam.linear() * floor_in_cam->up.normalized();
   if (first_frame) points_world = CorePoints(points_world, up, options_.origin);
-  return MeasureFaceHeading(points_world, QuantileInPlace(sigmas_z, 0.5), up, options_.origin,
+  return MeasureFaceHeading(points_world, sigma_z_m, up, options_.origin,
                             options_.face_heading_min_points, options_.face_heading_min_fit);
 }
 

@@ -228,9 +228,10 @@ class ObjectTrack {
   // The faces of the frame's tracked stereo points (none without a floor or enough points).
   // A segment's first frame has no pose inliers yet, only the label's points: of those, the
   // core (CorePoints) counts, so that a stray metres away neither turns the faces nor widens
-  // their spread (which would make the heading look the surer).
+  // their spread (which would make the heading look the surer). `sigma_z_m`: the median depth
+  // sigma of the features' stereo points (MedianSigmaZ).
   std::optional<FaceHeading> Faces(const StereoFrame& frame, const std::vector<int>& features,
-                                   const Pose3& world_from_cam,
+                                   double sigma_z_m, const Pose3& world_from_cam,
                                    const std::optional<GroundPlane>& floor_in_cam,
                                    bool first_frame) const;
   // The offsets of trajectory poses [first, end) (one segment) from their faces, about `up`;
