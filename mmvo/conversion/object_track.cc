@@ -105,6 +105,10 @@ std::string ObjectTrackOptions::Check() const {
     return "motion_prior_rotation_deg and motion_prior_position_m must both be > 0, or both 0";
   }
   if (motion_prior_window < 1) return "motion_prior_window must be >= 1";
+  if (!(on_floor_prior_tilt_deg >= 0)) return "on_floor_prior_tilt_deg must be >= 0";
+  if (on_floor_prior_tilt_deg > 0 && !(on_floor_prior_height_m > 0)) {
+    return "on_floor_prior_height_m must be > 0 where on_floor_prior_tilt_deg is";
+  }
   if (face_heading_min_points < 3) return "face_heading_min_points must be >= 3";
   if (!(face_heading_min_fit >= 0 && face_heading_min_fit <= 1)) {
     return "face_heading_min_fit must be in [0, 1]";
@@ -207,35 +211,51 @@ bool ObjectTrack::TiltsOffTheFloor(const Pose3& ref_from_cam, const Pose3& world
   return !(tilt <= options_.on_floor_max_tilt_deg * M_PI / 180);
 }
 
-std::optional<PosePrior> ObjectTrack::MotionPrior(const StereoFrame& frame,
-                                                  const Pose3& world_from_cam) const {
+std::optional<PosePrior> ObjectTrack::MotionPrior(
+    const StereoFrame& frame, const Pose3& world_from_cam,
+    const std::optional<GroundPlane>& floor_in_cam) const {
   const int window = options_.motion_prior_window;
-  if (options_.motion_prior_rotation_deg <= 0 || !anchored_ || last_frame_ != frame.index - 1 ||
-      int(recent_world_from_ref_.size()) < window + 1) {
-    return std::nullopt;
-  }
-  PosePrior prior;
+  if (!anchored_ || segments_.empty()) return std::nullopt;
   const Segment& segment = segments_.back();
+  const bool motion = options_.motion_prior_rotation_deg > 0 && last_frame_ == frame.index - 1 &&
+                      int(recent_world_from_ref_.size()) >= window + 1;
+  const bool floor = options_.on_floor && options_.on_floor_prior_tilt_deg > 0 && floor_in_cam &&
+                     segment.floor_ref && segment.first_pose >= 0;
+  if (!motion && !floor) return std::nullopt;
+  PosePrior prior;
   const ObjectShape& box = segment.online[int(OriginMethod::kBoxCentre)];
   if (box.points > 0) {
     prior.pivot_ref = box.ref_from_object.translation();
   } else {
     prior.pivot_ref = MapCentroid(segment.odometry->map());
   }
-  // Constant velocity in the ground frame over the window: the mean turn per frame, about the
-  // pivot (the body's centre; a turn about the reference frame, which may stand metres off the
-  // body, would swing it wide), and the mean shift of the pivot per frame.
-  const Pose3& first = recent_world_from_ref_.front();
-  const Pose3& last = recent_world_from_ref_.back();
-  const Eigen::AngleAxisd turn(Mat3(last.linear() * first.linear().transpose()));
-  const Mat3 step_turn = AxisAngle(turn.axis(), turn.angle() / window);
-  const Vec3& c = prior.pivot_ref;
-  const Vec3 centre_next = last * c + (last * c - first * c) / window;
-  const Mat3 rotation_next = step_turn * last.linear();
-  const Pose3 world_from_ref_next = MakePose(rotation_next, centre_next - rotation_next * c);
+  Pose3 world_from_ref_next = world_from_cam * segment.odometry->PredictedRefFromCam().inverse();
+  if (motion) {
+    // Constant velocity in the ground frame over the window: the mean turn per frame, about the
+    // pivot (the body's centre; a turn about the reference frame, which may stand metres off
+    // the body, would swing it wide), and the mean shift of the pivot per frame.
+    const Pose3& first = recent_world_from_ref_.front();
+    const Pose3& last = recent_world_from_ref_.back();
+    const Eigen::AngleAxisd turn(Mat3(last.linear() * first.linear().transpose()));
+    const Mat3 step_turn = AxisAngle(turn.axis(), turn.angle() / window);
+    const Vec3& c = prior.pivot_ref;
+    const Vec3 centre_next = last * c + (last * c - first * c) / window;
+    const Mat3 rotation_next = step_turn * last.linear();
+    world_from_ref_next = MakePose(rotation_next, centre_next - rotation_next * c);
+    prior.rotation_sigma_rad = options_.motion_prior_rotation_deg * M_PI / 180;
+    prior.position_sigma_m = options_.motion_prior_position_m;
+  }
+  if (floor) {
+    // Upright at the segment's start tilt and height; the turn and the slide stay the
+    // odometry's (or the motion model's).
+    const Pose3& start = poses_[size_t(segment.first_pose)].world_from_ref;
+    world_from_ref_next =
+        OnFloor(world_from_ref_next, start, start.linear() * segment.floor_ref->up);
+    prior.up_cam = floor_in_cam->up;
+    prior.tilt_sigma_rad = options_.on_floor_prior_tilt_deg * M_PI / 180;
+    prior.height_sigma_m = options_.on_floor_prior_height_m;
+  }
   prior.cam_from_ref = world_from_cam.inverse() * world_from_ref_next;
-  prior.rotation_sigma_rad = options_.motion_prior_rotation_deg * M_PI / 180;
-  prior.position_sigma_m = options_.motion_prior_position_m;
   return prior;
 }
 
@@ -376,7 +396,7 @@ bool ObjectTrack::Track(const StereoFrame& frame, const std::vector<uint8_t>& la
       }
     }
     const std::optional<PosePrior> prior =
-        found_at ? std::nullopt : MotionPrior(frame, world_from_cam);
+        found_at ? std::nullopt : MotionPrior(frame, world_from_cam, floor_in_cam);
     const TrackResult r =
         odometry.Track(frame, &usable, found_at ? &*found_at : nullptr, prior ? &*prior : nullptr);
     if (r.lost || (r.initialised && !found_at)) {

@@ -69,6 +69,11 @@ struct ObjectTrackOptions {
   double on_floor_max_sigma_z_m = 0.1;  // the tilt counts over the poses whose points' median
                                         // depth sigma is at most this (all where none is; 0:
                                         // all): a far body's odometry drifts in tilt [m]
+  // While tracked, a body on the floor is expected upright at its segment's start tilt and
+  // height, within these spreads per frame (a term of the pose's bundle adjustment): a far
+  // body's few points leave its tilt, and through it its turn, weak. 0: no such prior.
+  double on_floor_prior_tilt_deg = 0;     // spread of the tilt [deg]
+  double on_floor_prior_height_m = 0.02;  // spread of its centre's height [m]
   // The heading of the faces (face_heading.h): each frame's tracked stereo points, in the ground
   // frame, give the box's heading up to a quarter turn; a smoother of its differences from the
   // odometry's turns the box_centre poses of segments on the floor onto it.
@@ -221,7 +226,8 @@ class ObjectTrack {
   // on_floor_max_tilt_deg from its segment's start (with on_floor and a floor).
   bool TiltsOffTheFloor(const Pose3& ref_from_cam, const Pose3& world_from_cam) const;
   // The motion prior for this frame, when the last two frames were tracked.
-  std::optional<PosePrior> MotionPrior(const StereoFrame& frame, const Pose3& world_from_cam) const;
+  std::optional<PosePrior> MotionPrior(const StereoFrame& frame, const Pose3& world_from_cam,
+                                       const std::optional<GroundPlane>& floor_in_cam) const;
   void Record(const StereoFrame& frame, const Pose3& ref_from_cam, const Pose3& world_from_cam,
               bool keyframe);
   std::vector<Vec3> Points(const Segment& segment) const;

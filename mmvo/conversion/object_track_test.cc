@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mmvo/conversion/floor_motion.h"
 #include "mmvo/conversion/object_tracker.h"
 #include "mmvo/odometry/synthetic_frames.h"
 
@@ -196,6 +197,17 @@ TEST(ObjectTrack, ABodyOnTheFloorKeepsToItAndATumblingOneDoesNot) {
   EXPECT_EQ(track.OnFloorSegments(), std::vector<bool>{false}) << "on_floor off";
 }
 
+// Tracks box 1 of `boxes` (at no lateral offset) over 60 frames; each must give a pose.
+void TrackEveryFrame(const SyntheticWorld& corridor, const std::vector<SyntheticWorld>& boxes,
+                     ObjectTrack* track) {
+  for (int i = 0; i < 60; ++i) {
+    const Scene s = Observe(corridor, boxes, {0.0}, i);
+    std::vector<uint8_t> usable(s.labels.size());
+    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
+    ASSERT_TRUE(track->Track(s.frame, usable, CameraPose(i), FloorInCam(i))) << i;
+  }
+}
+
 TEST(ObjectTrack, TheMotionPriorKeepsABodyOfConstantVelocityExact) {
   // The box spins and recedes at constant rates in the ground frame: the prior's expectation
   // is its true pose (up to the centre estimate), so the exact pixels still give it.
@@ -206,12 +218,7 @@ TEST(ObjectTrack, TheMotionPriorKeepsABodyOfConstantVelocityExact) {
   options.motion_prior_position_m = 0.002;
   options.on_floor = false;
   ObjectTrack track(StereoRig{}, options);
-  for (int i = 0; i < 60; ++i) {
-    const Scene s = Observe(corridor, boxes, {0.0}, i);
-    std::vector<uint8_t> usable(s.labels.size());
-    for (size_t f = 0; f < usable.size(); ++f) usable[f] = s.labels[f] == 1;
-    ASSERT_TRUE(track.Track(s.frame, usable, CameraPose(i), FloorInCam(i))) << i;
-  }
+  TrackEveryFrame(corridor, boxes, &track);
   const auto [position, rotation] =
       WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
   EXPECT_LT(position, 0.02);
@@ -221,6 +228,30 @@ TEST(ObjectTrack, TheMotionPriorKeepsABodyOfConstantVelocityExact) {
   options = {};
   options.motion_prior_rotation_deg = 0.3;
   EXPECT_NE(options.Check(), "") << "one spread without the other";
+}
+
+TEST(ObjectTrack, TheFloorPriorKeepsABodyOnTheFloorExact) {
+  // The box turns about up and slides along the floor: the floor prior's expectation (upright,
+  // at the start's height) is true, so tight spreads still give the exact pose; its tilt and
+  // height would pull a wrong expectation off by degrees.
+  const SyntheticWorld corridor = testing::MakeCorridor(1500, 12, 1);
+  const std::vector<SyntheticWorld> boxes = {MakeBox(Vec3(0.6, 1.0, 0.6), 60, 2)};
+  ObjectTrackOptions options = SeeThrough();
+  options.on_floor_prior_tilt_deg = 1e-4;  // tight enough to outweigh the pixels
+  options.on_floor_prior_height_m = 1e-5;
+  ASSERT_EQ(options.Check(), "");
+  ObjectTrack track(StereoRig{}, options);
+  TrackEveryFrame(corridor, boxes, &track);
+  const Vec3 up = CameraPose(0).linear() * FloorInCam(0).up;  // the world's
+  for (const ObjectPose& pose : track.poses()) {
+    EXPECT_LT(TiltChange(pose.world_from_ref, track.poses().front().world_from_ref, up), 1e-3);
+  }
+  const auto [position, rotation] =
+      WorstError(track.Poses(OriginMethod::kBoxCentre, false), 0.0, 0);
+  EXPECT_LT(position, 0.02);
+  EXPECT_LT(rotation, 1e-3);
+  options.on_floor_prior_height_m = 0;
+  EXPECT_NE(options.Check().find("on_floor_prior_height_m"), std::string::npos);
 }
 
 TEST(ObjectTrack, AnotherMoverUnderTheLabelIsLeftOut) {

@@ -23,7 +23,22 @@ Mat3 InverseLeftJacobian(const Vec3& phi) {
   return Mat3::Identity() - 0.5 * W + c * W * W;
 }
 
+double InverseOrFree(double sigma) { return sigma > 0 ? 1 / sigma : 0; }
+
 }  // namespace
+
+void PriorWeights(const PosePrior& prior, Mat3* rotation_weight, Mat3* position_weight) {
+  if (prior.up_cam.isZero()) {
+    *rotation_weight = Mat3::Identity() / prior.rotation_sigma_rad;
+    *position_weight = Mat3::Identity() / prior.position_sigma_m;
+    return;
+  }
+  const Vec3 up = prior.up_cam.normalized();
+  const Mat3 along = up * up.transpose(), across = Mat3::Identity() - along;
+  *rotation_weight =
+      along * InverseOrFree(prior.rotation_sigma_rad) + across / prior.tilt_sigma_rad;
+  *position_weight = along / prior.height_sigma_m + across * InverseOrFree(prior.position_sigma_m);
+}
 
 bool PosePriorCost::Evaluate(double const* const* parameters, double* residuals,
                              double** jacobians) const {
@@ -36,19 +51,20 @@ bool PosePriorCost::Evaluate(double const* const* parameters, double* residuals,
   const Vec3 rotation = error.angle() * error.axis();
   const Vec3 pivot = R * prior_.pivot_ref;
   const Vec3 position = pivot + t - prior_.cam_from_ref * prior_.pivot_ref;
-  const double inv_r = 1 / prior_.rotation_sigma_rad, inv_p = 1 / prior_.position_sigma_m;
+  Mat3 inv_r, inv_p;
+  PriorWeights(prior_, &inv_r, &inv_p);
   Eigen::Map<Eigen::Matrix<double, 6, 1>> r(residuals);
-  r.head<3>() = rotation * inv_r;
-  r.tail<3>() = position * inv_p;
+  r.head<3>() = inv_r * rotation;
+  r.tail<3>() = inv_p * position;
   if (jacobians && jacobians[0]) {
     // Tangent (dt, dw) with R' = Exp(dw) R: Log(Exp(dw) E) = phi + Jl^-1(phi) dw, with the
     // inverse left Jacobian of SO(3); d pivot / dw = -[R p]x; the quaternion's extra column is
     // zero (PoseManifold).
     Eigen::Map<Eigen::Matrix<double, 6, 7, Eigen::RowMajor>> J(jacobians[0]);
     J.setZero();
-    J.block<3, 3>(0, 3) = InverseLeftJacobian(rotation) * inv_r;
-    J.block<3, 3>(3, 0) = Mat3::Identity() * inv_p;
-    J.block<3, 3>(3, 3) = -Skew(pivot) * inv_p;
+    J.block<3, 3>(0, 3) = inv_r * InverseLeftJacobian(rotation);
+    J.block<3, 3>(3, 0) = inv_p;
+    J.block<3, 3>(3, 3) = -inv_p * Skew(pivot);
   }
   return true;
 }

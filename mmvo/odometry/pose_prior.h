@@ -18,10 +18,21 @@ struct PosePrior {
   double position_sigma_m = 0;             // spread of the pivot's position in the camera [m]
   double huber_sigmas = 3;  // beyond this many sigmas the prior grows linearly only (a
                             // collision may break the motion model) [sigma]
+  // A body on the floor (optional): with up_cam set, the rotation about it (the body's turn)
+  // and the pivot's shift across it (along the floor) have the sigmas above, 0 leaving them
+  // free; the rotation about the other two axes (tilt) and the pivot's shift along up (height)
+  // have these.
+  Vec3 up_cam = Vec3::Zero();  // the floor's up in the camera [unit]; zero: no floor axes
+  double tilt_sigma_rad = 0;   // spread of the tilt about the expected one [rad]
+  double height_sigma_m = 0;   // spread of the pivot's height about the expected one [m]
 };
 
-// The 6 residuals (rotation vector of R R_expected^T over its sigma, then the pivot's position
-// in the camera minus the expected one over its sigma) on a pose block of seven
+// The weights of the rotation and of the pivot's position residuals (a residual is its weight
+// times the error): isotropic one over the sigmas, or split along and across up_cam.
+void PriorWeights(const PosePrior& prior, Mat3* rotation_weight, Mat3* position_weight);
+
+// The 6 residuals (the weights times the rotation vector of R R_expected^T, then times the
+// pivot's position in the camera minus the expected one) on a pose block of seven
 // (reprojection_error.h), with its tangent-space Jacobian.
 class PosePriorCost : public ceres::SizedCostFunction<6, 7> {
  public:

@@ -39,9 +39,52 @@ TEST(PosePrior, ResidualsAreTheTurnAndThePivotsShiftOverTheirSigmas) {
   EXPECT_LT(r.tail<3>().norm(), 1e-9);
 }
 
-TEST(PosePrior, JacobianMatchesNumericDifferences) {
+// On the floor: up is the camera's -y (a level camera); the turn about up and the slide along
+// the floor are free, the tilt and the height are not.
+PosePrior FloorPrior(const Pose3& cam_from_ref) {
+  PosePrior prior = Prior(cam_from_ref, 0, 0);
+  prior.up_cam = Vec3(0, -2, 0);  // any length: only its direction counts
+  prior.tilt_sigma_rad = 0.01;
+  prior.height_sigma_m = 0.02;
+  return prior;
+}
+
+// `expected` moved by `motion` about the pivot, as seen from the camera.
+Pose3 AboutPivot(const Pose3& expected, const Pose3& motion) {
+  const Vec3 pivot_cam = expected * Vec3(0.3, -0.2, 4.0);
+  return Pose3(Eigen::Translation3d(pivot_cam)) * motion * Pose3(Eigen::Translation3d(-pivot_cam)) *
+         expected;
+}
+
+TEST(PosePrior, OnTheFloorTheTurnAndTheSlideAreFreeAndTheTiltAndHeightAreNot) {
   const Pose3 expected = MakePose(AxisAngle(Vec3(0, 1, 0), 0.2), Vec3(0.1, 0, -0.5));
-  const PosePriorCost cost(Prior(expected, 0.01, 0.02));
+  const PosePriorCost cost(FloorPrior(expected));
+  // A turn of 0.3 rad about up and a slide of 0.5 m along the floor cost nothing.
+  const Pose3 on_floor = MakePose(AxisAngle(Vec3(0, 1, 0), 0.3), Vec3(0.4, 0, -0.3));
+  EXPECT_LT(Residual(cost, ToParameters(AboutPivot(expected, on_floor))).norm(), 1e-9);
+  // A tilt of 0.005 rad about the camera's x: half a sigma; a rise of 0.01 m: half a sigma.
+  const Eigen::Matrix<double, 6, 1> tilted = Residual(
+      cost,
+      ToParameters(AboutPivot(expected, MakePose(AxisAngle(Vec3(1, 0, 0), 0.005), Vec3::Zero()))));
+  EXPECT_NEAR(tilted[0], 0.5, 1e-9);
+  EXPECT_LT(tilted.tail<3>().norm(), 1e-9);
+  const Eigen::Matrix<double, 6, 1> risen = Residual(
+      cost, ToParameters(AboutPivot(expected, MakePose(Mat3::Identity(), Vec3(0, -0.01, 0)))));
+  EXPECT_NEAR(risen[4], -0.5, 1e-9);
+  EXPECT_NEAR(risen.norm(), 0.5, 1e-9);
+}
+
+class PosePriorJacobian : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PosePriorJacobian, MatchesNumericDifferences) {
+  const Pose3 expected = MakePose(AxisAngle(Vec3(0, 1, 0), 0.2), Vec3(0.1, 0, -0.5));
+  PosePrior prior = Prior(expected, 0.01, 0.02);
+  if (GetParam()) {  // the floor's axes, with the turn and the slide given sigmas too
+    prior.up_cam = Vec3(0.1, -1, 0.2).normalized();
+    prior.tilt_sigma_rad = 0.003;
+    prior.height_sigma_m = 0.005;
+  }
+  const PosePriorCost cost(prior);
   const Pose3 at = MakePose(AxisAngle(Vec3(1, 2, 3).normalized(), 0.21), Vec3(0.12, 0.01, -0.48));
   const PoseParameters x = ToParameters(at);
   Eigen::Matrix<double, 6, 7, Eigen::RowMajor> J;
@@ -61,6 +104,8 @@ TEST(PosePrior, JacobianMatchesNumericDifferences) {
   }
   EXPECT_EQ(J.col(6).norm(), 0) << "the quaternion's extra column";
 }
+
+INSTANTIATE_TEST_SUITE_P(IsotropicAndOnTheFloor, PosePriorJacobian, ::testing::Bool());
 
 TEST(PosePrior, PullsAWeaklyObservedPose) {
   const StereoRig rig;

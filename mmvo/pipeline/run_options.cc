@@ -70,6 +70,8 @@ void AddObjectFields(ObjectTrackerOptions& o, FieldList* fields) {
       {"objects.track.on_floor", &t.on_floor},
       {"objects.track.on_floor_max_tilt_deg", &t.on_floor_max_tilt_deg},
       {"objects.track.on_floor_max_sigma_z_m", &t.on_floor_max_sigma_z_m},
+      {"objects.track.on_floor_prior_tilt_deg", &t.on_floor_prior_tilt_deg},
+      {"objects.track.on_floor_prior_height_m", &t.on_floor_prior_height_m},
       {"objects.track.face_heading", &t.face_heading},
       {"objects.track.face_heading_min_points", &t.face_heading_min_points},
       {"objects.track.face_heading_min_fit", &t.face_heading_min_fit},
