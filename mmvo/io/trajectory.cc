@@ -159,7 +159,11 @@ std::vector<double> ReadTimes(const std::filesystem::path& path) {
     std::istringstream fields(line);
     double t;
     if (!ReadNumbers(fields, &t, 1)) BadLine(path, number, "expected one time in seconds");
-    if (!times.empty() && t < times.back()) BadLine(path, number, "time goes backwards");
+    if (!times.empty() && !(t > times.back())) {
+      BadLine(path, number,
+              t < times.back() ? "time goes backwards"
+                               : "time repeats the line before (one time per frame)");
+    }
     times.push_back(t);
   }
   return times;

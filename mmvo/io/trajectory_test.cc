@@ -110,6 +110,7 @@ TEST(Kitti, MalformedFilesNameFileAndLine) {
   const fs::path dir = fs::temp_directory_path();
   std::ofstream(dir / "mmvo_bad_poses.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n1 2 3\n";
   std::ofstream(dir / "mmvo_bad_times.txt") << "0.0\n0.5\n0.2\n";
+  std::ofstream(dir / "mmvo_repeated_times.txt") << "0.0\n0.5\n0.5\n";
   std::ofstream(dir / "mmvo_bad_calib.txt") << "P0: 1 2 3\n";
   auto message = [](auto&& call) {
     try {
@@ -124,6 +125,9 @@ TEST(Kitti, MalformedFilesNameFileAndLine) {
       std::string::npos);
   EXPECT_NE(message([&] { ReadTimes(dir / "mmvo_bad_times.txt"); }).find("mmvo_bad_times.txt:3"),
             std::string::npos);
+  const std::string repeated = message([&] { ReadTimes(dir / "mmvo_repeated_times.txt"); });
+  EXPECT_NE(repeated.find("mmvo_repeated_times.txt:3"), std::string::npos) << repeated;
+  EXPECT_NE(repeated.find("repeats"), std::string::npos) << repeated;
   EXPECT_NE(message([&] {
               ReadKittiCalib(dir / "mmvo_bad_calib.txt", 1, 1);
             }).find("mmvo_bad_calib.txt:1"),
