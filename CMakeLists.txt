@@ -12,6 +12,22 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # OpenCV 4.6 headers mix enum types, which C++20 warns about on every include.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-enum-enum-conversion)
+# Sanitized builds (tools/test.sh --sanitize): "address,undefined" or "thread". Every target is
+# instrumented; a finding aborts the test that made it (UBSan does not recover).
+set(MMVO_SANITIZE "" CACHE STRING "sanitizers to build with: empty, address,undefined or thread")
+# Fuzz targets of the readers (tools/fuzz.sh): clang's libFuzzer, with ASan and UBSan on all code.
+option(MMVO_FUZZ "build the libFuzzer targets under tests/fuzz (needs clang)" OFF)
+if(MMVO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MMVO_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  set(MMVO_SANITIZE "address,undefined" CACHE STRING "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(MMVO_SANITIZE)
+  add_compile_options(-fsanitize=${MMVO_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MMVO_SANITIZE})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(embree 3.13 REQUIRED)
@@ -36,3 +52,4 @@ add_subdirectory(mmvo)
 add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(tests)
+add_subdirectory(tests/fuzz)

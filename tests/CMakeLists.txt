@@ -92,3 +92,25 @@ endforeach()
 # Every scenario with expectations under scenarios/generated/ is a test of its own (mmvo check;
 # about 2 minutes each): ctest -L generated.
 mmvo_add_scenario_tests(scenarios/generated generated)
+# fault: mmvo simulate and mmvo run killed with SIGKILL at seeded random moments leave no
+# incomplete output and no stale partial folder after the next run (docs/reliability.md).
+add_test(NAME fault_kill_writers
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fault/kill_writers.sh $<TARGET_FILE:mmvo>
+          ${PROJECT_SOURCE_DIR}/tests/data/scenarios/gate_l_turn_static.yaml
+          ${CMAKE_BINARY_DIR}/fault_kill_writers 8)
+set_tests_properties(fault_kill_writers PROPERTIES LABELS "unit;fault" TIMEOUT 600)
+# fault: writers on a full disk (a 1 MiB tmpfs; root only, else skipped) exit 1 naming the file
+# and keep the previous output.
+add_test(NAME fault_full_disk
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fault/full_disk.sh $<TARGET_FILE:mmvo>
+          ${PROJECT_SOURCE_DIR}/tests/data/scenarios/gate_l_turn_static.yaml
+          ${CMAKE_BINARY_DIR}/fault_full_disk)
+set_tests_properties(fault_full_disk PROPERTIES LABELS "unit;fault" TIMEOUT 600
+                     SKIP_RETURN_CODE 77)
+# fault: mmvo run on damaged datasets (truncated or corrupt PNG, missing frame, bad times, zero
+# or negative baseline) exits 2 naming the file and writes nothing.
+add_test(NAME fault_bad_datasets
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fault/bad_datasets.sh $<TARGET_FILE:mmvo>
+          ${PROJECT_SOURCE_DIR}/tests/data/scenarios/gate_l_turn_static.yaml
+          ${CMAKE_BINARY_DIR}/fault_bad_datasets)
+set_tests_properties(fault_bad_datasets PROPERTIES LABELS "unit;fault" TIMEOUT 600)

@@ -3,7 +3,7 @@
 # present are skipped, so a second run costs one dpkg query. Needs root (CI and dev machines are).
 # qemu-user runs the renderer's shading tests on an emulated CPU without AVX (the baseline code
 # path; sim/render/CMakeLists.txt). --browser also installs Chromium, which only the `report` ctest label needs (it renders the
-# HTML report of `mmvo eval` headless).
+# HTML report of `mmvo eval` headless); --fuzz also installs clang and libFuzzer (tools/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -14,9 +14,10 @@ packages=(
   qemu-user
 )
 
-if [ "${1:-}" = "--browser" ]; then
-  packages+=(chromium)
-fi
+case "${1:-}" in
+  --browser) packages+=(chromium) ;;
+  --fuzz) packages+=(clang libfuzzer-14-dev) ;;  # tools/fuzz.sh: libFuzzer is clang's
+esac
 
 missing=()
 for p in "${packages[@]}"; do

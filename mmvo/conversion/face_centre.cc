@@ -77,8 +77,9 @@ std::optional<CentreMeasurement> MeasureBoxCentre(const std::vector<RayPoint>& p
                                                   const Vec3& predicted,
                                                   const CentreMeasureOptions& options) {
   if (int(points.size()) < options.min_points || points.empty()) return std::nullopt;
-  const auto [e1, e2] = FloorBasis(up);
-  const auto floor = [&](const Vec3& p) { return Vec2(e1.dot(p), e2.dot(p)); };
+  // (The basis as a pair, not bindings: a lambda may not capture bindings before clang 16.)
+  const std::pair<Vec3, Vec3> basis = FloorBasis(up);
+  const auto floor = [&](const Vec3& p) { return Vec2(basis.first.dot(p), basis.second.dot(p)); };
   const Vec2 camera = floor(camera_world), x_axis = floor(x_world).normalized();
   if (!x_axis.allFinite()) return std::nullopt;
   Vec2 centre = floor(predicted);

@@ -1,15 +1,51 @@
 #include "mmvo/io/atomic_dir.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <stdexcept>
 #include <string>
 
 namespace mmvo {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Whether process `pid` no longer exists (a live one, even another user's, is left alone).
+bool ProcessIsGone(long pid) { return kill(pid_t(pid), 0) != 0 && errno == ESRCH; }
+
+// The process id of a staging folder `prefix` + digits, or -1 for any other name.
+long StagingPid(const std::string& name, const std::string& prefix) {
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return -1;
+  const std::string digits = name.substr(prefix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) return -1;
+  return std::stol(digits);
+}
+
+}  // namespace
+
+std::vector<fs::path> RemoveStaleStaging(const fs::path& final_path) {
+  const fs::path parent =
+      final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
+  // Appended piecewise: g++ 12 warns (-Wrestrict, a known false positive) on "." + name + ...
+  std::string prefix = ".";
+  prefix += final_path.filename().string();
+  prefix += ".partial-";
+  std::vector<fs::path> removed;
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
+    const long pid = StagingPid(entry.path().filename().string(), prefix);
+    if (pid <= 0 || pid == long(getpid()) || !ProcessIsGone(pid)) continue;
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+    if (!fs::exists(entry.path(), ignored)) removed.push_back(entry.path());
+  }
+  return removed;
+}
 
 AtomicDirectory::AtomicDirectory(fs::path final_path) : final_(std::move(final_path)) {
   while (final_.has_filename() == false && final_.has_parent_path()) final_ = final_.parent_path();
@@ -19,6 +55,7 @@ AtomicDirectory::AtomicDirectory(fs::path final_path) : final_(std::move(final_p
                              " does not exist");
   }
   staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(getpid()));
+  stale_removed_ = RemoveStaleStaging(final_);
   fs::remove_all(staging_);
   fs::create_directories(staging_);
 }

@@ -1,6 +1,8 @@
 #include "mmvo/io/atomic_dir.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <stdexcept>
@@ -57,6 +59,36 @@ TEST(AtomicDirectory, CommitReplacesAnExistingFolderWhole) {
   EXPECT_TRUE(fs::exists(final_path / "new.txt"));
   EXPECT_FALSE(fs::exists(final_path / "old.txt"));
   EXPECT_FALSE(fs::exists(staging));
+}
+
+// The id of a process that has exited (and been reaped): a child that exits at once.
+pid_t DeadPid() {
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  return child;
+}
+
+TEST(AtomicDirectory, TheStagingOfADeadProcessIsRemovedAndALiveOnesKept) {
+  const fs::path parent = fs::temp_directory_path() / "mmvo_atomic_stale";
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  const fs::path dead = parent / (".out.partial-" + std::to_string(DeadPid()));
+  const fs::path live = parent / (".out.partial-" + std::to_string(getppid()));
+  const fs::path other = parent / (".other.partial-" + std::to_string(DeadPid()));
+  const fs::path not_a_pid = parent / ".out.partial-12x";
+  for (const fs::path& p : {dead, live, other, not_a_pid}) {
+    fs::create_directories(p / "images");  // a partly written dataset
+    std::ofstream(p / "images" / "000000.png") << "x";
+  }
+  AtomicDirectory dir(parent / "out");
+  EXPECT_EQ(dir.stale_removed(), std::vector<fs::path>{dead});
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live)) << "a live process may still be writing it";
+  EXPECT_TRUE(fs::exists(other)) << "another output's";
+  EXPECT_TRUE(fs::exists(not_a_pid));
+  dir.Commit();
+  EXPECT_TRUE(fs::is_directory(parent / "out"));
 }
 
 TEST(AtomicDirectory, MissingParentIsAnError) {

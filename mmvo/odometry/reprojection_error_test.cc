@@ -67,7 +67,9 @@ void CheckJacobians() {
     manifold.Plus(pose.data(), step, plus.data());
     step[k] = -h;
     manifold.Plus(pose.data(), step, minus.data());
-    const auto numeric = (residual_at(plus, point) - residual_at(minus, point)) / (2 * h);
+    // A matrix, not auto: an Eigen expression would keep references to the temporaries.
+    const Eigen::Matrix<double, N, 1> numeric =
+        (residual_at(plus, point) - residual_at(minus, point)) / (2 * h);
     for (int i = 0; i < N; ++i) {
       const double analytic = pose_jacobian[i * 7 + k];
       worst =
@@ -76,7 +78,8 @@ void CheckJacobians() {
   }
   for (int k = 0; k < 3; ++k) {
     const Vec3 offset = Vec3::Unit(k) * h;
-    const auto numeric =
+    // A matrix, not auto: an Eigen expression would keep references to the temporaries.
+    const Eigen::Matrix<double, N, 1> numeric =
         (residual_at(pose, point + offset) - residual_at(pose, point - offset)) / (2 * h);
     for (int i = 0; i < N; ++i) {
       const double analytic = point_jacobian[i * 3 + k];

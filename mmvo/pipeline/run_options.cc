@@ -367,7 +367,8 @@ void LoadRunOptions(const std::filesystem::path& path, RunOptions* options) {
     const auto it = leaves.find(key);
     if (it == leaves.end()) continue;
     used.insert(key);
-    std::visit([&](auto* target) { Assign(path, key, it->second.value, target); }, field);
+    const std::string& name = key;  // a lambda may not capture a binding before clang 16
+    std::visit([&](auto* target) { Assign(path, name, it->second.value, target); }, field);
   }
   for (const auto& [key, leaf] : leaves) {
     if (used.count(key)) continue;

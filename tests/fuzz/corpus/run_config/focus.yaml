@@ -1,0 +1,3 @@
+tracking:
+  focus:
+    enabled: 1
