@@ -17,6 +17,7 @@ foreach(target ${MMVO_FUZZ_TARGETS})
              COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
     set_tests_properties(${exe} PROPERTIES LABELS unit TIMEOUT 120)
+    mmvo_defer_timeout_scaling()
   endif()
   target_compile_definitions(${exe} PRIVATE MMVO_FUZZ_TARGET="${target}")
   target_link_libraries(${exe} PRIVATE mmvo_io mmvo_pipeline mmvo_segmentation sim_scenario)
