@@ -26,15 +26,21 @@ long StagingPid(const std::string& name, const std::string& prefix) {
   return std::stol(digits);
 }
 
+// ".NAME.partial-" of a final path NAME, appended piecewise: g++ 12 warns (-Wrestrict, a known
+// false positive) on "." + name + "...".
+std::string StagingPrefix(const fs::path& final_path) {
+  std::string prefix = ".";
+  prefix += final_path.filename().string();
+  prefix += ".partial-";
+  return prefix;
+}
+
 }  // namespace
 
 std::vector<fs::path> RemoveStaleStaging(const fs::path& final_path) {
   const fs::path parent =
       final_path.parent_path().empty() ? fs::path(".") : final_path.parent_path();
-  // Appended piecewise: g++ 12 warns (-Wrestrict, a known false positive) on "." + name + ...
-  std::string prefix = ".";
-  prefix += final_path.filename().string();
-  prefix += ".partial-";
+  const std::string prefix = StagingPrefix(final_path);
   std::vector<fs::path> removed;
   std::error_code error;
   for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
@@ -54,7 +60,7 @@ AtomicDirectory::AtomicDirectory(fs::path final_path) : final_(std::move(final_p
     throw std::runtime_error(final_.string() + ": parent folder " + parent.string() +
                              " does not exist");
   }
-  staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(getpid()));
+  staging_ = parent / (StagingPrefix(final_) + std::to_string(getpid()));
   stale_removed_ = RemoveStaleStaging(final_);
   fs::remove_all(staging_);
   fs::create_directories(staging_);
