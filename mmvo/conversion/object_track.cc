@@ -249,8 +249,7 @@ std::optional<PosePrior> ObjectTrack::MotionPrior(
     // Upright at the segment's start tilt and height; the turn and the slide stay the
     // odometry's (or the motion model's).
     const Pose3& start = poses_[size_t(segment.first_pose)].world_from_ref;
-    world_from_ref_next =
-        OnFloor(world_from_ref_next, start, start.linear() * segment.floor_ref->up);
+    world_from_ref_next = OnFloor(world_from_ref_next, start, SegmentUp(int(segments_.size()) - 1));
     prior.up_cam = floor_in_cam->up;
     prior.tilt_sigma_rad = options_.on_floor_prior_tilt_deg * M_PI / 180;
     prior.height_sigma_m = options_.on_floor_prior_height_m;
